@@ -1,9 +1,10 @@
 cmake_minimum_required(VERSION 3.25)
 project(nashgrid VERSION 0.1.0 LANGUAGES CXX)
 
-# Layers live in src/<layer>/ with headers beside sources (see docs/DESIGN in shared/).
-# Every layer is a static library built from src/<layer>/*.cc minus *_test.cc; its tests
-# are src/<layer>/*_test.cc, one GoogleTest binary per layer.
+# Layers live in src/nashgrid/<layer>/ with headers beside sources (docs/architecture.md).
+# Every layer is a static library built from src/nashgrid/<layer>/*.cc minus *_test.cc; its
+# tests are src/nashgrid/<layer>/*_test.cc, one GoogleTest binary per layer, linked to that
+# layer alone, so that an include pointing up a layer fails to link.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,7 +37,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
-set(NASHGRID_SRC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set(NASHGRID_SRC ${CMAKE_CURRENT_SOURCE_DIR}/src/nashgrid)
+set(NASHGRID_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(NASHGRID_LAYERS "")
 
 # nashgrid_layer(<name> [DEPS <targets>...] [PRIVATE_DEPS <targets>...])
@@ -55,8 +57,8 @@ function(nashgrid_layer name)
   add_library(nashgrid::${name} ALIAS nashgrid_${name})
   set_target_properties(nashgrid_${name} PROPERTIES EXPORT_NAME ${name})
   target_include_directories(nashgrid_${name} ${scope}
-    $<BUILD_INTERFACE:${NASHGRID_SRC}>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/nashgrid>)
+    $<BUILD_INTERFACE:${NASHGRID_INCLUDE}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   if(srcs)
     target_link_libraries(nashgrid_${name} PUBLIC ${L_DEPS} PRIVATE ${L_PRIVATE_DEPS})
   else()
@@ -82,7 +84,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios_data.cc
 target_sources(nashgrid_scenario PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios_data.cc)
 nashgrid_layer(game DEPS nashgrid_scenario)
 nashgrid_layer(analysis DEPS nashgrid_game nashgrid_equilibrium)
-nashgrid_layer(learning DEPS nashgrid_game nashgrid_equilibrium nashgrid_analysis)
+nashgrid_layer(learning DEPS nashgrid_game nashgrid_equilibrium)
 nashgrid_layer(experiment DEPS nashgrid_learning nashgrid_analysis Threads::Threads
                PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 nashgrid_layer(report DEPS nashgrid_experiment nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
@@ -133,12 +135,18 @@ if(NASHGRID_TESTS)
     file(GLOB tsrcs CONFIGURE_DEPENDS ${NASHGRID_SRC}/${layer}/*_test.cc)
     if(tsrcs)
       add_executable(${layer}_test ${tsrcs})
-      target_link_libraries(${layer}_test PRIVATE nashgrid_all GTest::gtest GTest::gtest_main
+      if(layer STREQUAL "cli")
+        # The command tests run the built command; they may use any layer for their checks.
+        target_link_libraries(${layer}_test PRIVATE nashgrid_all)
+        target_compile_definitions(${layer}_test PRIVATE NASHGRID_BINARY="$<TARGET_FILE:nashgrid>")
+        add_dependencies(${layer}_test nashgrid)
+      else()
+        target_link_libraries(${layer}_test PRIVATE nashgrid_${layer})
+      endif()
+      target_link_libraries(${layer}_test PRIVATE GTest::gtest GTest::gtest_main
                             GTest::gmock rapidcheck nlohmann_json::nlohmann_json fmt::fmt)
       target_compile_definitions(${layer}_test PRIVATE
-        NASHGRID_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
-        NASHGRID_BINARY="$<TARGET_FILE:nashgrid>")
-      add_dependencies(${layer}_test nashgrid)
+        NASHGRID_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
       # rapidcheck draws a fresh seed per run unless told; under CTest every property test runs
       # with a fixed one (same seed, same result), changed with -DNASHGRID_RAPIDCHECK_SEED=N.
       gtest_discover_tests(${layer}_test DISCOVERY_TIMEOUT 60

@@ -9,11 +9,11 @@
 #include <memory>
 #include <string>
 
-#include "analysis/certificate.h"
-#include "analysis/nash_value_iteration.h"
-#include "analysis/stage_table.h"
-#include "game/compile.h"
-#include "scenario/loader.h"
+#include "nashgrid/analysis/certificate.h"
+#include "nashgrid/analysis/nash_value_iteration.h"
+#include "nashgrid/analysis/stage_table.h"
+#include "nashgrid/game/compile.h"
+#include "nashgrid/scenario/loader.h"
 
 namespace nashgrid {
 namespace {
@@ -128,7 +128,12 @@ void BM_NashValueIterationToConvergence(benchmark::State& state) {
   state.counters["converged"] = converged ? 1 : 0;
   state.counters["peak_rss_MiB"] = peak_rss_mib();
 }
-BENCHMARK(BM_NashValueIterationToConvergence)->Arg(8)->Arg(16)->Arg(32)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_NashValueIterationToConvergence)
+    ->Arg(8)
+    ->Arg(16)
+    ->Arg(32)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 void BM_ExactAnalysisOfBuiltin(benchmark::State& state, const char* name) {
   for (auto _ : state) {

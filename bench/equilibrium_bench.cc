@@ -8,13 +8,13 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/random.h"
-#include "equilibrium/bimatrix.h"
-#include "equilibrium/lemke_howson.h"
-#include "equilibrium/linear_programs.h"
-#include "equilibrium/lrsnash_io.h"
-#include "equilibrium/stage_solver.h"
-#include "equilibrium/vertex_enumeration.h"
+#include "nashgrid/core/random.h"
+#include "nashgrid/equilibrium/bimatrix.h"
+#include "nashgrid/equilibrium/lemke_howson.h"
+#include "nashgrid/equilibrium/linear_programs.h"
+#include "nashgrid/equilibrium/lrsnash_io.h"
+#include "nashgrid/equilibrium/stage_solver.h"
+#include "nashgrid/equilibrium/vertex_enumeration.h"
 
 namespace nashgrid {
 namespace {

@@ -8,9 +8,9 @@
 #include <map>
 #include <memory>
 
-#include "experiment/training.h"
-#include "game/compile.h"
-#include "scenario/loader.h"
+#include "nashgrid/experiment/training.h"
+#include "nashgrid/game/compile.h"
+#include "nashgrid/scenario/loader.h"
 
 namespace nashgrid {
 namespace {

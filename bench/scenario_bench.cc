@@ -6,9 +6,9 @@
 
 #include <string>
 
-#include "game/compile.h"
-#include "scenario/builtin.h"
-#include "scenario/loader.h"
+#include "nashgrid/game/compile.h"
+#include "nashgrid/scenario/builtin.h"
+#include "nashgrid/scenario/loader.h"
 
 namespace nashgrid {
 namespace {

@@ -1,7 +1,7 @@
 // Solves matching pennies with the installed equilibrium library: each player mixes 1/2, 1/2.
-#include <iostream>
+#include <nashgrid/equilibrium/lemke_howson.h>
 
-#include "equilibrium/lemke_howson.h"
+#include <iostream>
 
 int main() {
   nashgrid::Bimatrix<double> g(2, 2);

@@ -1,0 +1,225 @@
+#include "nashgrid/analysis/certificate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "nashgrid/analysis/algebraic_values.h"
+#include "nashgrid/analysis/exact_linear.h"
+#include "nashgrid/analysis/policy_evaluation.h"
+#include "nashgrid/core/error.h"
+
+namespace nashgrid {
+
+std::vector<Rational> deviation_gains(const StochasticGame& game, const ExactPolicy& policy,
+                                      const std::vector<Rational>& values, StateId s, int player) {
+  const int n = game.num_players();
+  auto q = state_q_exact(game, s, values);
+  std::vector<Rational> by_action(game.num_actions(s, player));
+  const int J = game.num_joint_actions(s);
+  for (int j = 0; j < J; ++j) {
+    int own = 0;
+    const Rational w = policy.others_probability(game, s, j, player, own);
+    if (sgn(w) != 0) by_action[own] += w * q[static_cast<std::size_t>(j) * n + player];
+  }
+  for (auto& x : by_action) x -= values[static_cast<std::size_t>(s) * n + player];
+  return by_action;
+}
+
+Certificate certify_exact(const StochasticGame& game, const ExactPolicy& policy) {
+  Certificate c(game);
+  c.policy = policy;
+  c.values = evaluate_policy_exact(game, policy);
+  c.state_ok.assign(game.num_states(), 1);
+  bool first = true;
+  for (StateId s = 0; s < game.num_states(); ++s) {
+    if (game.is_terminal(s)) continue;
+    for (int p = 0; p < game.num_players(); ++p) {
+      auto gains = deviation_gains(game, policy, c.values, s, p);
+      for (int a = 0; a < static_cast<int>(gains.size()); ++a) {
+        if (sgn(gains[a]) > 0) c.state_ok[s] = 0;
+        if (first || gains[a] > c.max_gain) {
+          first = false;
+          c.max_gain = gains[a];
+          c.worst_state = s;
+          c.worst_player = p;
+          c.worst_action = a;
+        }
+      }
+    }
+  }
+  c.epsilon = sgn(c.max_gain) > 0 ? Rational(c.max_gain / (1 - game.discount_exact())) : Rational(0);
+  c.status = sgn(c.max_gain) <= 0 ? Certificate::Status::kExact : Certificate::Status::kViolated;
+  return c;
+}
+
+namespace {
+
+// With the supports of a two-player stage game fixed, the opponent's mixture must make a
+// player indifferent over its own support: sum_j A[i][j] y_j = c (i in S1), sum_j y_j = 1.
+// Solvable exactly when |S1| = |S2| and the system is regular; returns false otherwise.
+bool solve_indifference(const std::vector<Rational>& q, int n_rows, int n_cols, int payoff_player,
+                        const std::vector<int>& own_support, const std::vector<int>& other_support,
+                        std::vector<Rational>& other_strategy, int other_count) {
+  const int m = static_cast<int>(other_support.size());
+  if (static_cast<int>(own_support.size()) != m) return false;
+  // Unknowns: y over other_support, then c. Equations: m indifference rows, one sum row.
+  const int u = m + 1;
+  std::vector<Rational> A(static_cast<std::size_t>(u) * u), B(u);
+  for (int r = 0; r < m; ++r) {
+    for (int c = 0; c < m; ++c) {
+      int row = payoff_player == 0 ? own_support[r] : other_support[c];
+      int col = payoff_player == 0 ? other_support[c] : own_support[r];
+      A[static_cast<std::size_t>(r) * u + c] =
+          q[(static_cast<std::size_t>(row) * n_cols + col) * 2 + payoff_player];
+    }
+    A[static_cast<std::size_t>(r) * u + m] = -1;
+  }
+  for (int c = 0; c < m; ++c) A[static_cast<std::size_t>(m) * u + c] = 1;
+  B[m] = 1;
+  auto x = solve_exact(std::move(A), std::move(B), u, 1);
+  if (!x) return false;
+  for (int c = 0; c < m; ++c)
+    if (sgn((*x)[c]) < 0) return false;
+  other_strategy.assign(other_count, Rational(0));
+  for (int c = 0; c < m; ++c) other_strategy[other_support[c]] = (*x)[c];
+  (void)n_rows;
+  return true;
+}
+
+// One exact refinement round: at every state where someone mixes, re-solve the indifference
+// conditions against Q computed from the current exact values. Returns whether anything moved.
+bool refine(const StochasticGame& game, ExactPolicy& policy, const std::vector<Rational>& values) {
+  bool moved = false;
+  for (StateId s = 0; s < game.num_states(); ++s) {
+    if (game.is_terminal(s)) continue;
+    std::vector<int> sup[2];
+    bool mixed = false;
+    for (int p = 0; p < 2; ++p) {
+      auto st = policy.strategy(s, p);
+      for (int a = 0; a < static_cast<int>(st.size()); ++a)
+        if (sgn(st[a]) > 0) sup[p].push_back(a);
+      mixed |= sup[p].size() > 1;
+    }
+    if (!mixed) continue;
+    auto q = state_q_exact(game, s, values);
+    const int R = game.num_actions(s, 0), C = game.num_actions(s, 1);
+    std::vector<Rational> x, y;
+    // Player 1 indifferent over sup[0] fixes y; player 2 indifferent over sup[1] fixes x.
+    if (!solve_indifference(q, R, C, 0, sup[0], sup[1], y, C)) continue;
+    if (!solve_indifference(q, R, C, 1, sup[1], sup[0], x, R)) continue;
+    auto s0 = policy.strategy(s, 0), s1 = policy.strategy(s, 1);
+    for (int a = 0; a < R; ++a)
+      if (s0[a] != x[a]) s0[a] = x[a], moved = true;
+    for (int a = 0; a < C; ++a)
+      if (s1[a] != y[a]) s1[a] = y[a], moved = true;
+  }
+  return moved;
+}
+
+double payoff_scale(const StochasticGame& game) {
+  double scale = 1;
+  for (std::size_t k = 0; k < game.num_outcome_kinds(); ++k)
+    for (double r : game.outcome_kind(static_cast<std::uint32_t>(k)).reward)
+      scale = std::max(scale, std::abs(r));
+  return scale / (1 - game.discount());
+}
+
+}  // namespace
+
+Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, double tolerance) {
+  ExactPolicy exact = rationalize(game, policy, tolerance);
+  Certificate best(game);
+  try {
+    best = certify_exact(game, exact);
+  } catch (const ModelError& e) {
+    // Too large to evaluate exactly: report the double evaluation, marked unchecked.
+    best.policy = exact;
+    best.status = Certificate::Status::kUnchecked;
+    best.unchecked_reason = e.what();
+    for (double v : evaluate_policy(game, policy)) best.values.push_back(rational_from_double(v));
+    best.state_ok.assign(game.num_states(), 0);
+    return best;
+  }
+  if (best.status == Certificate::Status::kExact) return best;
+  if (game.num_players() == 2) {
+    // Rounds of exact refinement; each is a step of the fixed-support fixed-point map, which
+    // ends at once when the fixed point is rational with small denominators. The rounds are
+    // few because the denominators of an irrational fixed point grow with each one.
+    std::vector<Rational> values = best.values;
+    for (int round = 0; round < 4; ++round) {
+      if (!refine(game, exact, values)) break;
+      // Refinement repairs rounding, not a wrong profile: it may not move far from the input.
+      double moved = 0;
+      for (StateId s = 0; s < game.num_states(); ++s) {
+        auto a = exact.state_strategies(s);
+        auto b = policy.state_strategies(s);
+        for (std::size_t k = 0; k < a.size(); ++k) moved = std::max(moved, std::abs(a[k].get_d() - b[k]));
+      }
+      if (moved > 1e-6) break;
+      Certificate c = certify_exact(game, exact);
+      if (c.status == Certificate::Status::kExact) return c;
+      values = c.values;
+      if (c.max_gain < best.max_gain) best = std::move(c);
+    }
+  }
+  if (best.max_gain.get_d() <= tolerance * payoff_scale(game)) {
+    best.status = Certificate::Status::kApproximate;
+    // With the supports fixed the values solve polynomial equations; where they can be
+    // solved in closed form, either the exact rational equilibrium follows or the values are
+    // proven irrational.
+    auto forms = algebraic_values(game, best);
+    bool all_rational = !forms.empty();
+    for (const auto& f : forms) {
+      best.value_forms.push_back(f.describe());
+      best.proven_irrational = best.proven_irrational || f.proven_irrational;
+      all_rational = all_rational && f.rational;
+    }
+    if (all_rational) {
+      std::vector<Rational> values = best.values;
+      for (const auto& f : forms) values[static_cast<std::size_t>(f.state) * 2 + f.player] = f.exact;
+      ExactPolicy candidate = best.policy;
+      refine(game, candidate, values);
+      Certificate c = certify_exact(game, candidate);
+      if (c.status == Certificate::Status::kExact) return c;
+    }
+  }
+  return best;
+}
+
+std::string Certificate::summary(const StochasticGame& game) const {
+  switch (status) {
+    case Status::kExact:
+      return "certified: an exact stationary Nash equilibrium (no one-shot deviation gains, checked in "
+             "rational arithmetic)";
+    case Status::kApproximate: {
+      std::string forms;
+      for (const auto& f : value_forms) forms += (forms.empty() ? "" : "; ") + f;
+      std::string head =
+          proven_irrational
+              ? "certified approximately: the exact values are irrational (" + forms + ")"
+              : "certified approximately: no rational fixed point with these supports was found" +
+                    (forms.empty() ? std::string(" (the exact values may be irrational)")
+                                   : " (" + forms + ")");
+      char eps[64];
+      std::snprintf(eps, sizeof eps, "%.3g", epsilon.get_d());
+      return head +
+             "; a rational approximation of the profile is an exact epsilon-equilibrium, epsilon = " + eps +
+             " (checked in rational arithmetic)";
+    }
+    case Status::kUnchecked:
+      return "not certified: " + unchecked_reason;
+    case Status::kViolated:
+      break;
+  }
+  std::string who =
+      worst_state >= 0
+          ? game.player_names()[worst_player] + " gains " + std::to_string(max_gain.get_d()) +
+                " by playing " +
+                game.action_names()[game.legal_actions(worst_state, worst_player)[worst_action]] +
+                " once in state " + game.state_label(worst_state)
+          : std::string("no state");
+  return "not an equilibrium: " + who;
+}
+
+}  // namespace nashgrid

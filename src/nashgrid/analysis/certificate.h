@@ -1,0 +1,61 @@
+// A proof, in exact rational arithmetic, that a stationary profile is a Nash equilibrium of
+// the discounted stochastic game: evaluate it exactly (v = r_pi + beta P_pi v), then check
+// that no player gains by a one-shot deviation in any state. By the one-shot deviation
+// principle (Blackwell 1965; Filar & Vrieze 1997, Thm 4.6.5) that is enough; if every one-shot
+// gain is at most d, no deviation whatever gains more than d / (1 - beta).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "nashgrid/analysis/stationary_policy.h"
+#include "nashgrid/core/rational.h"
+#include "nashgrid/game/stochastic_game.h"
+
+namespace nashgrid {
+
+struct Certificate {
+  enum class Status {
+    kExact,        // an exact equilibrium with rational values: every one-shot gain <= 0
+    kApproximate,  // no rational fixed point with these supports was found (the exact values
+                   // may be irrational); the rational profile below is an exact
+                   // epsilon-equilibrium with the tiny epsilon given
+    kViolated,     // some player gains by deviating, by more than the tolerance
+    kUnchecked,    // the game is too large for exact evaluation (see evaluate_policy_exact)
+  };
+  Status status = Status::kViolated;
+  ExactPolicy policy;            // the exact profile checked
+  std::vector<Rational> values;  // its exact values, [s * n + p]
+  Rational max_gain;             // largest one-shot gain over states, players, actions
+  Rational epsilon;              // max(0, max_gain) / (1 - beta): bound on any deviation's gain
+  StateId worst_state = -1;      // where max_gain is attained
+  int worst_player = -1;
+  int worst_action = -1;       // index into legal_actions(worst_state, worst_player)
+  std::vector<char> state_ok;  // per state: no one-shot gain > 0 there
+  // For kApproximate: what is known of the exact values (see algebraic_values.h), one
+  // sentence per player, and whether they are proven irrational.
+  std::vector<std::string> value_forms;
+  bool proven_irrational = false;
+  std::string unchecked_reason;  // for kUnchecked
+  bool certified() const { return status == Status::kExact || status == Status::kApproximate; }
+  std::string summary(const StochasticGame& game) const;  // one sentence
+
+  explicit Certificate(const StochasticGame& g) : policy(g) {}
+};
+
+// Checks an exact profile as it is.
+Certificate certify_exact(const StochasticGame& game, const ExactPolicy& policy);
+
+// Certifies a profile computed in doubles: rounds it to small rationals, then, keeping each
+// state's supports, re-solves the indifference conditions exactly against the exact values
+// (two players; a few rounds) until the exact check passes. If no exact fixed point turns up,
+// the best rational profile is reported as an epsilon-equilibrium when its epsilon is within
+// `tolerance` times the game's payoff scale, else as violated.
+Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, double tolerance = 1e-9);
+
+// Exact one-shot deviation gains of every legal action of `player` in s (index into
+// legal_actions(s, player)) against the others' strategies, relative to values[s].
+std::vector<Rational> deviation_gains(const StochasticGame& game, const ExactPolicy& policy,
+                                      const std::vector<Rational>& values, StateId s, int player);
+
+}  // namespace nashgrid

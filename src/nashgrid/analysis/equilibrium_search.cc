@@ -1,0 +1,103 @@
+#include "nashgrid/analysis/equilibrium_search.h"
+
+#include <algorithm>
+#include <map>
+
+namespace nashgrid {
+
+std::vector<SelectionRule> default_selection_rules(const StochasticGame& game) {
+  int k = 1 << 20;
+  for (StateId s = 0; s < game.num_states(); ++s) {
+    if (game.is_terminal(s)) continue;
+    int total = 0;
+    for (int p = 0; p < game.num_players(); ++p) total += game.num_actions(s, p);
+    k = std::min(k, total);
+  }
+  if (k == (1 << 20)) k = 1;
+  std::vector<SelectionRule> rules;
+  for (int label = 0; label < k; ++label) {
+    SelectionRule r;
+    r.kind = SelectionRule::Kind::kFirstFromLabel;
+    r.label = label;
+    rules.push_back(r);
+  }
+  SelectionRule w;
+  w.kind = SelectionRule::Kind::kMaxWelfare;
+  rules.push_back(w);
+  SelectionRule mm;
+  mm.kind = SelectionRule::Kind::kMaxMin;
+  rules.push_back(mm);
+  for (int p = 0; p < game.num_players(); ++p) {
+    SelectionRule o;
+    o.kind = SelectionRule::Kind::kMaxOwn;
+    o.player = p;
+    rules.push_back(o);
+  }
+  return rules;
+}
+
+std::vector<StateId> reachable_states(const StochasticGame& game, const ExactPolicy& policy, StateId from) {
+  std::vector<char> seen(game.num_states(), 0);
+  std::vector<StateId> order{from}, stack{from};
+  seen[from] = 1;
+  while (!stack.empty()) {
+    StateId s = stack.back();
+    stack.pop_back();
+    if (game.is_terminal(s)) continue;
+    for (int j = 0; j < game.num_joint_actions(s); ++j) {
+      if (sgn(policy.joint_probability(game, s, j)) == 0) continue;
+      for (const Transition& t : game.transitions(s, j))
+        if (!seen[t.next]) {
+          seen[t.next] = 1;
+          order.push_back(t.next);
+          stack.push_back(t.next);
+        }
+    }
+  }
+  std::sort(order.begin(), order.end());
+  return order;
+}
+
+namespace {
+
+std::string on_path_key(const StochasticGame& game, const ExactPolicy& policy) {
+  std::string key;
+  for (StateId s : reachable_states(game, policy, game.start_state())) {
+    key += std::to_string(s) + ":";
+    for (const auto& x : policy.state_strategies(s)) key += to_string(x) + ",";
+    key += ";";
+  }
+  return key;
+}
+
+}  // namespace
+
+std::vector<FoundEquilibrium> find_equilibria(const StochasticGame& game,
+                                              const std::vector<SelectionRule>& rules,
+                                              const NashValueIterationOptions& base) {
+  std::vector<FoundEquilibrium> out;
+  std::map<std::string, std::size_t> index;
+  for (const SelectionRule& rule : rules) {
+    NashValueIterationOptions opt = base;
+    opt.selection = rule;
+    auto r = nash_value_iteration(game, opt);
+    Certificate c = certify(game, r.policy);
+    std::string key = on_path_key(game, c.policy);
+    auto it = index.find(key);
+    if (it != index.end()) {
+      out[it->second].rules.push_back(rule.name());
+      continue;
+    }
+    FoundEquilibrium f(game);
+    f.rules.push_back(rule.name());
+    f.policy = r.policy;
+    f.certificate = std::move(c);
+    f.converged = r.converged;
+    f.iterations = r.iterations;
+    index.emplace(key, out.size());
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
+}  // namespace nashgrid

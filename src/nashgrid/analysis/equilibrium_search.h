@@ -1,0 +1,38 @@
+// Several stationary equilibria of one game: Nash value iteration is run under different
+// selection rules (Lemke-Howson from each first label, max welfare, max-min, each player's
+// favourite), each result certified exactly, and the distinct ones kept. Hu & Wellman (2003,
+// Sec. 5) show grid game 2 has three; which one a learner reaches depends on such rules.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "nashgrid/analysis/certificate.h"
+#include "nashgrid/analysis/nash_value_iteration.h"
+#include "nashgrid/game/stochastic_game.h"
+
+namespace nashgrid {
+
+struct FoundEquilibrium {
+  std::vector<std::string> rules;  // every selection rule that reached it
+  StationaryPolicy policy;         // as Nash value iteration found it
+  Certificate certificate;         // exact policy and values
+  bool converged = false;
+  int iterations = 0;
+  FoundEquilibrium(const StochasticGame& g) : policy(g), certificate(g) {}
+};
+
+// first:0 .. first:K-1 (K = the fewest actions of both players together over the states),
+// welfare, maxmin, own:0 .. own:n-1.
+std::vector<SelectionRule> default_selection_rules(const StochasticGame& game);
+
+// Distinct results in order of first appearance. Two results are the same equilibrium when
+// their exact strategies agree on every state reachable from the start (what is played).
+std::vector<FoundEquilibrium> find_equilibria(const StochasticGame& game,
+                                              const std::vector<SelectionRule>& rules,
+                                              const NashValueIterationOptions& base = {});
+
+// States reachable from `from` when the exact profile is played (from included).
+std::vector<StateId> reachable_states(const StochasticGame& game, const ExactPolicy& policy, StateId from);
+
+}  // namespace nashgrid

@@ -1,0 +1,131 @@
+#include "nashgrid/analysis/stationary_policy.h"
+
+#include <cmath>
+
+namespace nashgrid {
+
+template <class T>
+PolicyTable<T>::PolicyTable(const StochasticGame& game) : n_(game.num_players()) {
+  const StateId S = game.num_states();
+  first_.reserve(static_cast<std::size_t>(S) * n_ + 1);
+  first_.push_back(0);
+  for (StateId s = 0; s < S; ++s)
+    for (int p = 0; p < n_; ++p) first_.push_back(first_.back() + game.num_actions(s, p));
+  probs_.resize(first_.back());
+  for (StateId s = 0; s < S; ++s)
+    for (int p = 0; p < n_; ++p) {
+      auto st = strategy(s, p);
+      for (auto& x : st) x = T(1) / T(static_cast<int>(st.size()));
+    }
+}
+
+template <class T>
+T PolicyTable<T>::joint_probability(const StochasticGame& game, StateId s, int joint) const {
+  int unused = 0;
+  return others_probability(game, s, joint, -1, unused);  // player -1: nobody is left out
+}
+
+template <class T>
+T PolicyTable<T>::others_probability(const StochasticGame& game, StateId s, int joint, int player,
+                                     int& own) const {
+  T prob = 1;
+  for (int p = n_; p-- > 0;) {
+    const int k = game.num_actions(s, p);
+    const int a = joint % k;
+    joint /= k;
+    if (p == player)
+      own = a;
+    else
+      prob *= strategy(s, p)[a];
+  }
+  return prob;
+}
+
+template class PolicyTable<double>;
+template class PolicyTable<Rational>;
+
+Rational simplest_rational_between(const Rational& lo_in, const Rational& hi_in) {
+  // Classic recursion on continued fractions: if an integer lies in [lo, hi] take the one
+  // nearest zero; otherwise peel off the common integer part and recurse on the reciprocals.
+  Rational lo = lo_in, hi = hi_in;
+  if (lo > hi) std::swap(lo, hi);
+  if (lo <= 0 && hi >= 0) return Rational(0);
+  bool neg = hi < 0;
+  if (neg) {
+    Rational t = -lo;
+    lo = -hi;
+    hi = t;
+  }
+  // Now 0 < lo <= hi. Iterative form with convergents p/q.
+  mpz_class p0 = 0, q0 = 1, p1 = 1, q1 = 0;  // h_{-2}, h_{-1}
+  for (int guard = 0; guard < 10000; ++guard) {
+    mpz_class a;
+    mpz_fdiv_q(a.get_mpz_t(), lo.get_num_mpz_t(), lo.get_den_mpz_t());  // floor(lo)
+    Rational fa(a);
+    if (fa == lo || Rational(a + 1) <= hi) {
+      // an integer lies in [lo, hi]: ceil(lo)
+      mpz_class c = fa == lo ? a : mpz_class(a + 1);
+      Rational r(c * p1 + p0, c * q1 + q0);
+      r.canonicalize();
+      return neg ? Rational(-r) : r;
+    }
+    mpz_class p2 = a * p1 + p0, q2 = a * q1 + q0;
+    p0 = p1;
+    q0 = q1;
+    p1 = p2;
+    q1 = q2;
+    Rational nlo = 1 / (hi - fa), nhi = 1 / (lo - fa);
+    lo = nlo;
+    hi = nhi;
+  }
+  return lo_in;
+}
+
+double nearest_double(const Rational& q) {
+  double d = q.get_d();
+  if (!std::isfinite(d)) return d;
+  double best = d;
+  Rational err = abs(rational_from_double(d) - q);
+  for (double c : {std::nextafter(d, HUGE_VAL), std::nextafter(d, -HUGE_VAL)}) {
+    Rational e = abs(rational_from_double(c) - q);
+    if (e < err) err = e, best = c;
+  }
+  return best;
+}
+
+Rational simplest_rational_within(double x, double tol) {
+  Rational c = rational_from_double(x), t = rational_from_double(std::abs(tol));
+  return simplest_rational_between(c - t, c + t);
+}
+
+ExactPolicy rationalize(const StochasticGame& game, const StationaryPolicy& policy, double tolerance) {
+  ExactPolicy out(game);
+  for (StateId s = 0; s < game.num_states(); ++s)
+    for (int p = 0; p < game.num_players(); ++p) {
+      auto in = policy.strategy(s, p);
+      auto ex = out.strategy(s, p);
+      if (in.empty()) continue;
+      std::size_t big = 0;
+      for (std::size_t a = 0; a < in.size(); ++a) {
+        if (in[a] > in[big]) big = a;
+        ex[a] = in[a] < tolerance ? Rational(0) : simplest_rational_within(in[a], tolerance);
+      }
+      Rational rest = 1;
+      for (std::size_t a = 0; a < in.size(); ++a)
+        if (a != big) rest -= ex[a];
+      ex[big] = rest;
+    }
+  return out;
+}
+
+StationaryPolicy to_double(const StochasticGame& game, const ExactPolicy& policy) {
+  StationaryPolicy out(game);
+  for (StateId s = 0; s < game.num_states(); ++s) {
+    auto in = policy.state_strategies(s);
+    auto o = out.state_strategies(s);
+    for (std::size_t k = 0; k < in.size(); ++k) o[k] = in[k].get_d();
+  }
+  return out;
+}
+
+}  // namespace nashgrid

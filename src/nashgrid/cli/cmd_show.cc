@@ -1,0 +1,37 @@
+// `nashgrid show NAME|FILE`: the map with cell labels, starts and goals, the rules in words,
+// and the size of the compiled game.
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "nashgrid/cli/command.h"
+#include "nashgrid/cli/scenario_args.h"
+#include "nashgrid/game/compile.h"
+#include "nashgrid/scenario/describe.h"
+
+namespace nashgrid::cli {
+namespace {
+
+const bool registered = register_command(20, [](CLI::App& app) {
+  auto* cmd = app.add_subcommand("show", "Draw a scenario's map and state its rules and game size");
+  auto args = std::make_shared<ScenarioArgs>();
+  add_scenario_args(cmd, *args);
+  cmd->callback([args] {
+    Scenario s = load_from_args(*args);
+    StochasticGame g = compile(s);
+    const StateId terminal = g.num_terminal_states();
+    std::string out = fmt::format("{}: {}\n(source: {})\n\n", s.name, s.description, s.source);
+    out += fmt::format("Map ({} topology, {} cells; S1 = robot 1's start, G1 = its goal, # = obstacle):\n",
+                       to_string(s.topology.kind()), s.topology.num_cells());
+    out += draw_map(s) + "\n" + describe_rules(s) + "\n";
+    out += fmt::format(
+        "Game: {} states ({} terminal, {} where play goes on), {} joint actions, {} transitions, "
+        "start state ({}), about {} KiB\n",
+        g.num_states(), terminal, g.num_states() - terminal, g.total_joint_actions(), g.num_transitions(),
+        g.state_label(g.start_state()), (g.memory_bytes() + 1023) / 1024);
+    emit(out);
+  });
+});
+
+}  // namespace
+}  // namespace nashgrid::cli

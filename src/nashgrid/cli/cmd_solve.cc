@@ -1,0 +1,271 @@
+// `nashgrid solve FILE.nfg... | FOLDER`: equilibria of strategic-form games in Gambit's .nfg
+// format, printed as Gambit's "NE,p1,p2,..." lines or as JSON. Many games are solved in
+// order (in parallel with --jobs), each result headed by its file name; a bad file is reported
+// and the rest are still solved, and the exit code is then 2.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "nashgrid/cli/command.h"
+#include "nashgrid/core/error.h"
+#include "nashgrid/equilibrium/bimatrix.h"
+#include "nashgrid/equilibrium/lemke_howson.h"
+#include "nashgrid/equilibrium/linear_programs.h"
+#include "nashgrid/equilibrium/nfg_io.h"
+#include "nashgrid/equilibrium/nplayer_support.h"
+#include "nashgrid/equilibrium/pure.h"
+#include "nashgrid/equilibrium/support_enumeration.h"
+#include "nashgrid/equilibrium/verify.h"
+#include "nashgrid/equilibrium/vertex_enumeration.h"
+
+namespace nashgrid::cli {
+namespace {
+
+struct SolveArgs {
+  std::vector<std::string> inputs;
+  std::string method = "lh";
+  int label = 0;
+  std::string objective = "utilitarian";
+  bool exact = false;
+  std::string format = "text";
+  int jobs = 1;
+};
+
+// One solved game, already formatted.
+struct Outcome {
+  std::string file, error, text;
+  nlohmann::json json;
+};
+
+std::string num(double v) { return fmt::format("{}", v == 0 ? 0.0 : v); }
+std::string num(const Rational& v) { return to_string(v); }
+nlohmann::json jnum(double v) { return v == 0 ? 0.0 : v; }
+nlohmann::json jnum(const Rational& v) { return to_string(v); }
+
+// The double nearest to q (GMP's get_d truncates toward zero).
+double nearest_double(const Rational& q) {
+  const double d = q.get_d();
+  if (!std::isfinite(d)) return d;
+  double best = d;
+  Rational best_err = abs(Rational(rational_from_double(d)) - q);
+  for (double c : {std::nextafter(d, INFINITY), std::nextafter(d, -INFINITY)}) {
+    if (!std::isfinite(c)) continue;
+    Rational err = abs(rational_from_double(c) - q);
+    if (err < best_err) best = c, best_err = err;
+  }
+  return best;
+}
+
+// Without --exact, games read from a file (exact numbers) are still solved exactly by the
+// two-player methods, and the results rounded once to the nearest double: correct to the
+// last digit, unlike a floating-point solve.
+std::vector<Equilibrium<double>> rounded(const std::vector<Equilibrium<Rational>>& eqs) {
+  std::vector<Equilibrium<double>> out;
+  for (const auto& e : eqs) {
+    Equilibrium<double> d;
+    for (const auto& s : e.strategies) {
+      d.strategies.emplace_back();
+      for (const auto& v : s) d.strategies.back().push_back(nearest_double(v));
+    }
+    for (const auto& v : e.payoffs) d.payoffs.push_back(nearest_double(v));
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+template <class T>
+void add_profiles(const std::vector<Equilibrium<T>>& eqs, const char* tag, Outcome& out) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& e : eqs) {
+    std::string line = tag;
+    nlohmann::json strategies = nlohmann::json::array();
+    for (const auto& s : e.strategies) {
+      nlohmann::json js = nlohmann::json::array();
+      for (const auto& v : s) {
+        line += "," + num(v);
+        js.push_back(jnum(v));
+      }
+      strategies.push_back(js);
+    }
+    nlohmann::json payoffs = nlohmann::json::array();
+    for (const auto& v : e.payoffs) payoffs.push_back(jnum(v));
+    out.text += line + "\n";
+    list.push_back({{"strategies", strategies}, {"payoffs", payoffs}});
+  }
+  out.json["equilibria"] = list;
+}
+
+Bimatrix<Rational> two_players(const NormalFormGame<Rational>& g, const std::string& file,
+                               const std::string& method) {
+  if (g.num_players() != 2)
+    throw InputError(SourceLocation{file, 0, 0, "--method"},
+                     "method '" + method + "' needs a two-player game; this one has " +
+                         std::to_string(g.num_players()) + " players (use pure or support)");
+  return to_bimatrix(g);
+}
+
+CeObjective objective_of(const std::string& s) {
+  if (s == "utilitarian") return CeObjective::kUtilitarian;
+  if (s == "egalitarian") return CeObjective::kEgalitarian;
+  if (s == "republican") return CeObjective::kRepublican;
+  return CeObjective::kLibertarian;
+}
+
+Outcome solve_one(const std::string& file, const SolveArgs& a) {
+  Outcome out;
+  out.file = file;
+  out.json["file"] = file;
+  try {
+    const NormalFormGame<Rational> g = read_nfg(file);
+    const NormalFormGame<double> gd = to_double(g, file);  // refuses payoffs beyond double range
+    const std::string& m = a.method;
+    const bool lp = m == "minimax" || m == "ce" || m == "cce";
+    if (a.exact && lp)
+      throw InputError(SourceLocation{"", 0, 0, "--exact"},
+                       "method '" + m + "' is solved in floating point only (an LP solver)");
+    if (m == "lh" || m == "all") {
+      const auto b = two_players(g, file, m);
+      if (m == "lh" && (a.label < 0 || a.label >= b.rows + b.cols))
+        throw InputError(
+            SourceLocation{file, 0, 0, "--label"},
+            "label " + std::to_string(a.label) + " is outside 0.." + std::to_string(b.rows + b.cols - 1));
+      const auto eqs = m == "lh" ? std::vector{lemke_howson(b, a.label)} : extreme_equilibria(b);
+      if (a.exact)
+        add_profiles(eqs, "NE", out);
+      else
+        add_profiles(rounded(eqs), "NE", out);
+    } else if (m == "support") {
+      if (g.num_players() == 2) {
+        const auto b = to_bimatrix(g);
+        if (a.exact)
+          add_profiles(support_enumeration(b), "NE", out);
+        else
+          add_profiles(rounded(support_enumeration(b)), "NE", out);
+      } else {
+        if (a.exact)
+          throw InputError(SourceLocation{file, 0, 0, "--exact"},
+                           "support search for more than two players runs in floating point only");
+        SupportSearchOptions opt;
+        opt.max_equilibria = 0;
+        add_profiles(support_search_equilibria(gd, opt), "NE", out);
+      }
+    } else if (m == "pure") {
+      if (a.exact)
+        add_profiles(pure_equilibria(g), "NE", out);
+      else
+        add_profiles(rounded(pure_equilibria(g)), "NE", out);
+    } else if (m == "minimax") {
+      two_players(g, file, m);
+      const auto z = solve_zero_sum(gd);
+      Equilibrium<double> e{{z.row, z.col}, expected_payoffs(gd, StrategyProfile<double>{z.row, z.col})};
+      add_profiles(std::vector{e}, "NE", out);
+      out.json["value"] = z.value;
+    } else {  // ce, cce
+      const auto d = m == "ce" ? correlated_equilibrium(gd, objective_of(a.objective), 0)
+                               : coarse_correlated_equilibrium(gd, objective_of(a.objective), 0);
+      std::string line = m == "ce" ? "CE" : "CCE";
+      nlohmann::json jd = nlohmann::json::array(), ju = nlohmann::json::array();
+      for (double v : d) {
+        line += "," + num(v);
+        jd.push_back(jnum(v));
+      }
+      for (double v : expected_payoffs(gd, d)) ju.push_back(jnum(v));
+      out.text += line + "\n";
+      out.json["distributions"] = nlohmann::json::array({{{"distribution", jd}, {"payoffs", ju}}});
+    }
+  } catch (const InputError& e) {
+    out.error = e.what();
+    if (e.where().file.empty()) out.error = file + ": " + out.error;
+  } catch (const Error& e) {
+    out.error = file + ": " + e.what();
+  }
+  return out;
+}
+
+std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs) {
+  std::vector<std::string> files;
+  for (const auto& in : inputs) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(in, ec)) {
+      std::vector<std::string> found;
+      for (const auto& entry : std::filesystem::directory_iterator(in))
+        if (entry.is_regular_file() && entry.path().extension() == ".nfg")
+          found.push_back(entry.path().string());
+      std::sort(found.begin(), found.end());
+      if (found.empty()) throw InputError(SourceLocation{in, 0, 0, ""}, "the folder has no .nfg files");
+      files.insert(files.end(), found.begin(), found.end());
+    } else {
+      files.push_back(in);
+    }
+  }
+  return files;
+}
+
+void run(const SolveArgs& a) {
+  const auto files = expand_inputs(a.inputs);
+  std::vector<Outcome> results(files.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < files.size();) results[k] = solve_one(files[k], a);
+  };
+  const int jobs = std::max(1, std::min<int>(a.jobs, static_cast<int>(files.size())));
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+
+  const bool many = files.size() > 1;
+  std::string text;
+  nlohmann::json all = nlohmann::json::array();
+  int failed = 0;
+  for (const auto& r : results) {
+    if (!r.error.empty()) {
+      ++failed;
+      std::cerr << "nashgrid: error: " << r.error << "\n";
+    }
+    if (a.format == "json") {
+      nlohmann::json j = r.json;
+      if (!r.error.empty()) j = {{"file", r.file}, {"error", r.error}};
+      if (!many) j.erase("file");
+      all.push_back(j);
+    } else {
+      if (many) text += "# " + r.file + "\n";
+      text += r.error.empty() ? r.text : "# error: " + r.error + "\n";
+    }
+  }
+  if (a.format == "json") text = (many ? all.dump(2) : all[0].dump(2)) + "\n";
+  emit(text);
+  if (failed > 0)
+    throw InputError(SourceLocation{}, std::to_string(failed) + " of " + std::to_string(files.size()) +
+                                           " game file(s) could not be solved (see above)");
+}
+
+const bool registered = register_command(60, [](CLI::App& app) {
+  auto* cmd = app.add_subcommand("solve", "Equilibria of strategic-form games in Gambit's .nfg format");
+  auto a = std::make_shared<SolveArgs>();
+  cmd->add_option("files", a->inputs, ".nfg files or folders of them (solved in order)")->required();
+  cmd->add_option("--method", a->method,
+                  "lh (Lemke-Howson from --label), all (every extreme equilibrium), support (support "
+                  "enumeration), pure, minimax (zero-sum on player 1's payoffs), ce, cce (joint "
+                  "distributions over profiles, last player's action fastest)")
+      ->check(CLI::IsMember({"lh", "all", "support", "pure", "minimax", "ce", "cce"}));
+  cmd->add_option("--label", a->label,
+                  "Lemke-Howson's dropped label: 0..m-1 row actions, m..m+n-1 column actions");
+  cmd->add_option("--objective", a->objective, "objective of ce / cce (player 1 for libertarian)")
+      ->check(CLI::IsMember({"utilitarian", "egalitarian", "republican", "libertarian"}));
+  cmd->add_flag("--exact", a->exact, "exact rational arithmetic; numbers printed as n/d");
+  cmd->add_option("--format", a->format, "text (Gambit's NE,... lines) or json")
+      ->check(CLI::IsMember({"text", "json"}));
+  cmd->add_option("--jobs", a->jobs, "games solved in parallel")->check(CLI::Range(1, 256));
+  cmd->callback([a] { run(*a); });
+});
+
+}  // namespace
+}  // namespace nashgrid::cli

@@ -1,0 +1,92 @@
+// nashgrid train: one learning run on a scenario, with the paper's metrics, result files and
+// exact checkpoint / resume.
+#include <filesystem>
+#include <iostream>
+
+#include "nashgrid/cli/command.h"
+#include "nashgrid/cli/learning_args.h"
+#include "nashgrid/cli/scenario_args.h"
+#include "nashgrid/core/atomic_file.h"
+#include "nashgrid/core/error.h"
+#include "nashgrid/experiment/batch.h"
+#include "nashgrid/experiment/progress.h"
+#include "nashgrid/experiment/result_files.h"
+
+namespace nashgrid::cli {
+namespace {
+
+struct TrainArgs {
+  ScenarioArgs scenario;
+  LearningArgs learning;
+  double exploit_prob = 0.5;
+  std::string out, resume, checkpoint_every;
+};
+
+constexpr const char* kCheckpointFile = "checkpoint.ckpt";
+
+void run_train(const TrainArgs& a) {
+  const StochasticGame game = compile_from_args(a.scenario);
+  TrainingConfig config = training_config(a.learning, "100000");
+  config.exploit_prob = a.exploit_prob;
+  config.seed = run_seed(a.learning.seed, 0);
+  std::int64_t every = a.checkpoint_every.empty() ? 0 : parse_count(a.checkpoint_every, "--checkpoint-every");
+  std::filesystem::path out = a.out.empty() ? a.resume : a.out;
+  if (every > 0 && out.empty())
+    throw InputError({"", 0, 0, "--checkpoint-every"}, "needs --out DIR (the checkpoint is kept there)");
+
+  std::unique_ptr<ExactReference> exact;
+  try {
+    exact =
+        std::make_unique<ExactReference>(exact_reference(game, config.learner.selection, a.learning.eq_tol));
+  } catch (const SolverError& e) {
+    std::cerr << "nashgrid: warning: no exact reference (" << e.what()
+              << "); sup-norm and equilibrium match left out\n";
+  }
+  TrainingRun run(game, config, exact.get());
+  if (!a.resume.empty()) {
+    std::filesystem::path ck = std::filesystem::path(a.resume) / kCheckpointFile;
+    if (!std::filesystem::exists(ck))
+      throw InputError({ck.string(), 0, 0, "--resume"},
+                       "no checkpoint here (was the run started with --checkpoint-every?)");
+    run.restore(read_file(ck), ck.string());
+  }
+  const std::int64_t total = config.steps > 0 ? config.steps : config.episodes;
+  ProgressBar bar("train " + a.learning.algo, total, !a.learning.quiet && ProgressBar::stderr_is_terminal());
+  if (config.steps > 0) bar.add(run.steps_done());
+  const std::int64_t chunk = every > 0 ? every : (1 << 14);
+  while (!run.done()) {
+    // Checkpoints fall on multiples of `every` steps, so an interrupted and a resumed run
+    // write the same ones.
+    std::int64_t step = every > 0 ? every - run.steps_done() % every : chunk;
+    std::int64_t n = run.advance(std::min<std::int64_t>(step, 1 << 14));
+    if (config.steps > 0) bar.add(n);
+    if (every > 0 && run.steps_done() % every == 0 && !run.done())
+      write_file_atomically(out / kCheckpointFile, run.checkpoint());
+  }
+  bar.finish();
+  TrainingResult result = run.finish();
+  if (!out.empty()) {
+    write_training_outputs(out, game, result, a.scenario.scenario);
+    std::error_code ec;
+    std::filesystem::remove(out / kCheckpointFile, ec);  // the run is complete
+  }
+  std::cout << training_summary_line(game, result);
+}
+
+const bool registered = register_command(60, [](CLI::App& app) {
+  auto* cmd = app.add_subcommand("train", "learn a scenario with Nash-Q or a baseline algorithm (self-play)");
+  auto args = std::make_shared<TrainArgs>();
+  add_scenario_args(cmd, args->scenario);
+  add_learning_args(cmd, args->learning, "100000");
+  cmd->add_option("--exploit-prob", args->exploit_prob, kExploitProbHelp)->capture_default_str();
+  cmd->add_option("--out", args->out,
+                  "write episodes.csv, checkpoints.csv, summary.json and q.json into DIR (atomically)");
+  cmd->add_option("--checkpoint-every", args->checkpoint_every,
+                  "save the full run state to DIR/checkpoint.ckpt every N steps (needs --out)");
+  cmd->add_option("--resume", args->resume,
+                  "continue the interrupted run whose checkpoint is in DIR (give the same options)");
+  cmd->callback([args] { run_train(*args); });
+});
+
+}  // namespace
+}  // namespace nashgrid::cli

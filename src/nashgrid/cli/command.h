@@ -1,0 +1,18 @@
+// The nashgrid command is a set of subcommands, each in its own cmd_<name>.cc, each adding
+// itself to the registry at start-up. Subcommands stay thin: parse, call the layers, print.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace nashgrid::cli {
+
+// `setup` adds the subcommand (with its options and callback) to the top-level app.
+// `order` sets the order in --help.
+bool register_command(int order, std::function<void(CLI::App& app)> setup);
+
+// Writes text to stdout, or atomically to `path` when it is non-empty.
+void emit(const std::string& text, const std::string& path = "");
+
+}  // namespace nashgrid::cli

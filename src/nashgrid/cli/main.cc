@@ -1,0 +1,63 @@
+// nashgrid: game-theoretic multi-robot motion on grids (see README.md).
+#include <iostream>
+#include <vector>
+
+#include "nashgrid/cli/command.h"
+#include "nashgrid/core/atomic_file.h"
+#include "nashgrid/core/error.h"
+
+namespace nashgrid::cli {
+
+namespace {
+struct Entry {
+  int order;
+  std::function<void(CLI::App&)> setup;
+};
+std::vector<Entry>& registry() {
+  static std::vector<Entry> r;
+  return r;
+}
+}  // namespace
+
+bool register_command(int order, std::function<void(CLI::App& app)> setup) {
+  registry().push_back({order, std::move(setup)});
+  return true;
+}
+
+void emit(const std::string& text, const std::string& path) {
+  if (path.empty()) {
+    std::cout << text << std::flush;
+  } else {
+    write_file_atomically(path, text);
+  }
+}
+
+}  // namespace nashgrid::cli
+
+int main(int argc, char** argv) {
+  using namespace nashgrid;
+  CLI::App app{"nashgrid: Nash equilibria and multi-agent learning for robots on grids"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "nashgrid 0.1.0");
+  auto& entries = cli::registry();
+  std::stable_sort(entries.begin(), entries.end(), [](auto& a, auto& b) { return a.order < b.order; });
+  for (auto& e : entries) e.setup(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  } catch (const InputError& e) {
+    std::cerr << "nashgrid: error: " << e.what() << "\n";
+    return 2;
+  } catch (const Error& e) {
+    std::cerr << "nashgrid: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "nashgrid: error: out of memory\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "nashgrid: internal error: " << e.what() << "\n";
+    return 70;
+  }
+  return 0;
+}

@@ -1,0 +1,26 @@
+#include "nashgrid/core/error.h"
+
+namespace nashgrid {
+
+std::string format_location(const SourceLocation& where) {
+  std::string out = where.file;
+  if (where.line > 0) {
+    out += ":" + std::to_string(where.line);
+    if (where.column > 0) out += ":" + std::to_string(where.column);
+  }
+  if (!where.field.empty()) {
+    if (!out.empty()) out += ": ";
+    out += "field '" + where.field + "'";
+  }
+  return out;
+}
+
+static std::string compose(const SourceLocation& where, const std::string& what) {
+  std::string loc = format_location(where);
+  return loc.empty() ? what : loc + ": " + what;
+}
+
+InputError::InputError(SourceLocation where, const std::string& what)
+    : Error(compose(where, what)), where_(std::move(where)), what_only_(what) {}
+
+}  // namespace nashgrid

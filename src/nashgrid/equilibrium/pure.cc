@@ -1,0 +1,55 @@
+#include "nashgrid/equilibrium/pure.h"
+
+#include "nashgrid/core/rational.h"
+
+namespace nashgrid {
+
+template <class T>
+std::vector<std::size_t> pure_equilibrium_profiles(const NormalFormGame<T>& game) {
+  const int n = game.num_players();
+  std::vector<std::size_t> stride(n, 1);  // index step of one action of player p
+  for (int p = n - 1; p > 0; --p) stride[p - 1] = stride[p] * static_cast<std::size_t>(game.num_actions(p));
+  std::vector<std::size_t> out;
+  std::vector<int> a(n, 0);
+  for (std::size_t k = 0; k < game.num_profiles(); ++k) {
+    bool stable = true;
+    for (int p = 0; p < n && stable; ++p) {
+      const T& u = game.payoff(k, p);
+      const std::size_t base = k - static_cast<std::size_t>(a[p]) * stride[p];
+      for (int b = 0; b < game.num_actions(p); ++b)
+        if (b != a[p] && game.payoff(base + static_cast<std::size_t>(b) * stride[p], p) > u) {
+          stable = false;
+          break;
+        }
+    }
+    if (stable) out.push_back(k);
+    for (int p = n; p-- > 0;) {
+      if (++a[p] < game.num_actions(p)) break;
+      a[p] = 0;
+    }
+  }
+  return out;
+}
+
+template <class T>
+std::vector<Equilibrium<T>> pure_equilibria(const NormalFormGame<T>& game) {
+  std::vector<Equilibrium<T>> out;
+  for (std::size_t k : pure_equilibrium_profiles(game)) {
+    Equilibrium<T> e;
+    const auto a = game.profile(k);
+    for (int p = 0; p < game.num_players(); ++p) {
+      e.strategies.emplace_back(game.num_actions(p), T(0));
+      e.strategies[p][a[p]] = 1;
+      e.payoffs.push_back(game.payoff(k, p));
+    }
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+template std::vector<std::size_t> pure_equilibrium_profiles(const NormalFormGame<double>&);
+template std::vector<std::size_t> pure_equilibrium_profiles(const NormalFormGame<Rational>&);
+template std::vector<Equilibrium<double>> pure_equilibria(const NormalFormGame<double>&);
+template std::vector<Equilibrium<Rational>> pure_equilibria(const NormalFormGame<Rational>&);
+
+}  // namespace nashgrid

@@ -1,0 +1,247 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "nashgrid/analysis/test_games.h"
+#include "nashgrid/core/atomic_file.h"
+#include "nashgrid/core/error.h"
+#include "nashgrid/experiment/batch.h"
+#include "nashgrid/experiment/experiments.h"
+#include "nashgrid/experiment/result_files.h"
+#include "nashgrid/experiment/statistics.h"
+#include "nashgrid/experiment/training.h"
+#include "nashgrid/game/compile.h"
+#include "nashgrid/scenario/loader.h"
+
+namespace nashgrid {
+namespace {
+
+TrainingConfig small_config(Algorithm algo, std::int64_t steps, double exploit) {
+  TrainingConfig c;
+  c.learner.algorithm = algo;
+  c.steps = steps;
+  c.exploit_prob = exploit;
+  c.metrics_every = 250;
+  c.max_episode_steps = 50;
+  return c;
+}
+
+std::string all_outputs(const StochasticGame& g, const TrainingResult& r) {
+  return episodes_csv(r) + checkpoints_csv(r, g.num_players()) + summary_json(g, r, "x") + q_json(g, r);
+}
+
+TEST(Statistics, StudentQuantilesAndIntervals) {
+  // Tabulated t_{0.975, df}: 12.7062047, 4.3026527, 2.2281389; the normal limit 1.959964.
+  EXPECT_NEAR(student_t_quantile(0.975, 1), 12.706204736, 1e-6);
+  EXPECT_NEAR(student_t_quantile(0.975, 2), 4.302652730, 1e-6);
+  EXPECT_NEAR(student_t_quantile(0.975, 10), 2.228138852, 1e-6);
+  EXPECT_NEAR(student_t_quantile(0.975, 1e7), 1.959964, 1e-5);
+  EXPECT_NEAR(incomplete_beta(2, 3, 0.4), 0.5248, 1e-12);  // 1 - sum_{k<2} C(4,k) .4^k .6^(4-k)
+  // {1, 2, 3}: mean 2, sd 1, half width 4.3026527 / sqrt(3).
+  std::vector<double> x{1, 2, 3};
+  auto m = mean_interval95(x);
+  EXPECT_DOUBLE_EQ(m.mean, 2);
+  EXPECT_NEAR(m.sd, 1, 1e-15);
+  EXPECT_NEAR(m.high - m.mean, 4.302652730 / std::sqrt(3.0), 1e-6);
+  // Wilson, 5 of 10: centre 0.5, half width 1.96 sqrt(.025 + .0096) / 1.384 = 0.2366...
+  auto w = wilson_interval95(5, 10);
+  EXPECT_NEAR(w.low, 0.236593, 1e-5);
+  EXPECT_NEAR(w.high, 0.763407, 1e-5);
+  EXPECT_DOUBLE_EQ(geometric_mle(4), 0.25);
+  EXPECT_DOUBLE_EQ(geometric_pmf(0.25, 3), 0.75 * 0.75 * 0.25);
+}
+
+// The corridor game with k1 = k2 = 1 is one step long: from (a0, b0) the only joint action
+// (Fwd, Fwd) ends the game paying 100 to both, so every episode has length 1, Q = (100, 100)
+// after the first step (alpha = 1), and the exact Nash Q is the same.
+TEST(Training, MetricsOfAOneStepGameByHand) {
+  auto g = test_games::corridor_game(1, 1, Rational(9, 10));
+  auto exact = exact_reference(g, {});
+  ASSERT_EQ(exact.start_q, (std::vector<double>{100, 100}));
+  TrainingConfig c = small_config(Algorithm::kNashQ, 10, 0.5);
+  c.metrics_every = 5;
+  auto r = train(g, c, &exact);
+  ASSERT_EQ(r.episodes.size(), 10u);
+  for (std::size_t e = 0; e < r.episodes.size(); ++e) {
+    EXPECT_EQ(r.episodes[e].length, 1);
+    EXPECT_FALSE(r.episodes[e].truncated);
+    EXPECT_EQ(r.returns(e, 2)[0], 100);
+    EXPECT_EQ(r.returns(e, 2)[1], 100);
+    EXPECT_EQ(r.discounted_returns(e, 2)[1], 100);  // paid on the first move: beta^0
+  }
+  ASSERT_EQ(r.checkpoints.size(), 2u);  // steps 5 and 10
+  EXPECT_EQ(r.checkpoints[0].step, 5);
+  EXPECT_EQ(r.checkpoints[1].avg_q_start, (std::vector<double>{100, 100}));
+  EXPECT_EQ(r.checkpoints[1].visited_entries, 1u);
+  EXPECT_EQ(r.final_metrics.sup_norm, 0);
+  EXPECT_EQ(r.final_metrics.equilibrium_match, 1);
+  ASSERT_TRUE(r.nash_conv.has_value());
+  EXPECT_NEAR(r.nash_conv->total, 0, 1e-12);
+}
+
+// corridor(2, 2): two steps to either goal whatever happens... with Back allowed from cell 1.
+// Explore-only runs with an episode cap of 1 step never finish an episode: all are cut.
+TEST(Training, EpisodeCapCutsEpisodes) {
+  auto g = test_games::corridor_game(3, 3, Rational(9, 10));
+  TrainingConfig c = small_config(Algorithm::kNashQ, 20, 0.0);
+  c.max_episode_steps = 1;
+  auto r = train(g, c, nullptr);
+  ASSERT_EQ(r.episodes.size(), 20u);
+  for (const auto& e : r.episodes) EXPECT_TRUE(e.truncated);
+  EXPECT_TRUE(std::isnan(r.final_metrics.sup_norm));
+  EXPECT_EQ(r.final_metrics.equilibrium_match, -1);
+}
+
+TEST(Training, RefusesBadSettings) {
+  auto g = test_games::corridor_game(2, 2, Rational(9, 10));
+  TrainingConfig c = small_config(Algorithm::kNashQ, 0, 0.5);
+  EXPECT_THROW(TrainingRun(g, c, nullptr), InputError);
+  c = small_config(Algorithm::kNashQ, 10, 1.5);
+  EXPECT_THROW(TrainingRun(g, c, nullptr), InputError);
+}
+
+// The same seeds give byte-identical files with one and with two worker threads.
+TEST(Batch, ResultsDoNotDependOnTheNumberOfThreads) {
+  auto g = test_games::corridor_game(3, 2, Rational(9, 10));
+  std::vector<TrainingConfig> configs;
+  for (auto algo : {Algorithm::kNashQ, Algorithm::kIndependentQ, Algorithm::kFriendQ, Algorithm::kWolfPhc})
+    for (int k = 0; k < 2; ++k) {
+      auto c = small_config(algo, 3000, 0.5);
+      c.seed = run_seed(42, k);
+      configs.push_back(c);
+    }
+  auto exact = exact_reference(g, {});
+  auto one = run_batch(g, configs, &exact, 1);
+  auto two = run_batch(g, configs, &exact, 2);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) EXPECT_EQ(all_outputs(g, one[i]), all_outputs(g, two[i])) << i;
+  // Different seeds do give different runs (the check above is not vacuous).
+  EXPECT_NE(episodes_csv(one[0]), episodes_csv(one[1]));
+}
+
+// A run interrupted at any step and restored from its checkpoint ends with the same files.
+TEST(Training, ResumedRunEndsWithIdenticalFiles) {
+  auto g = test_games::corridor_game(3, 3, Rational(9, 10));
+  auto exact = exact_reference(g, {});
+  for (auto algo : {Algorithm::kNashQ, Algorithm::kIndependentQ, Algorithm::kWolfPhc}) {
+    auto c = small_config(algo, 4000, 0.7);
+    c.seed = 5;
+    const std::string whole = all_outputs(g, train(g, c, &exact));
+    for (std::int64_t cut : {1, 777, 2500}) {
+      TrainingRun first(g, c, &exact);
+      first.advance(cut);
+      const std::string ckpt = first.checkpoint();
+      TrainingRun second(g, c, &exact);
+      second.restore(ckpt, "mem");
+      while (!second.done()) second.advance(1000);
+      EXPECT_EQ(all_outputs(g, second.finish()), whole) << algorithm_name(algo) << " cut at " << cut;
+    }
+  }
+  // Another run's checkpoint is refused.
+  auto c = small_config(Algorithm::kNashQ, 4000, 0.7);
+  TrainingRun a(g, c, &exact);
+  a.advance(10);
+  c.seed = 6;
+  TrainingRun b(g, c, &exact);
+  EXPECT_THROW(b.restore(a.checkpoint(), "other.ckpt"), InputError);
+  EXPECT_THROW(b.restore("garbage", "bad.ckpt"), InputError);
+}
+
+TEST(Experiments, PathLengthSummarisesEverySetting) {
+  auto g = test_games::corridor_game(2, 2, Rational(9, 10));
+  PathLengthConfig c;
+  c.base = small_config(Algorithm::kNashQ, 0, 0);
+  c.base.episodes = 30;
+  c.exploit_probs = {0, 0.5};
+  c.seeds = 3;
+  auto r = run_path_length_experiment(g, c);
+  ASSERT_EQ(r.settings.size(), 2u);
+  for (const auto& s : r.settings) {
+    EXPECT_EQ(s.episodes, 90);
+    EXPECT_EQ(s.run_means.size(), 3u);
+    std::int64_t total = 0;
+    for (auto [len, count] : s.histogram) {
+      EXPECT_GE(len, 2);  // no goal is closer than two steps
+      total += count;
+    }
+    EXPECT_EQ(total + s.truncated, s.episodes);
+    EXPECT_EQ(s.geometric_shift, s.histogram.begin()->first);
+    EXPECT_NEAR(s.geometric_p, 1 / (s.pooled_mean - static_cast<double>(s.geometric_shift) + 1), 1e-15);
+    EXPECT_LE(s.mean.low, s.mean.mean);
+    EXPECT_GE(s.mean.high, s.mean.mean);
+  }
+  EXPECT_EQ(std::count(r.runs_csv.begin(), r.runs_csv.end(), '\n'), 1 + 6);
+}
+
+TEST(Experiments, QAverageCurvesShareTheirSteps) {
+  auto g = test_games::corridor_game(2, 3, Rational(9, 10));
+  QAverageConfig c;
+  c.base = small_config(Algorithm::kNashQ, 2000, 0.5);
+  c.base.metrics_every = 500;
+  c.exploit_probs = {0, 1};
+  c.seeds = 2;
+  auto r = run_q_average_experiment(g, c);
+  ASSERT_EQ(r.curves.size(), 2u);
+  EXPECT_EQ(r.curves[0].steps, (std::vector<std::int64_t>{500, 1000, 1500, 2000}));
+  ASSERT_EQ(r.exact_avg_q_start.size(), 2u);
+  // summary: header + 2 settings x 4 steps x 2 players x 2 measures.
+  EXPECT_EQ(std::count(r.summary_csv.begin(), r.summary_csv.end(), '\n'), 1 + 32);
+}
+
+// Nash-Q with plenty of exploration on the built-in scenarios: the learned start-state Q
+// comes within a stated tolerance of the exact Nash Q of the analysis. Both games are
+// deterministic, so with a constant rate the targets carry no noise and the table contracts
+// to a fixed point geometrically; the default 1/n rate would need far longer (with beta =
+// 0.99 its error shrinks roughly like n^-(1-beta): after 3e5 steps it is still ~10 on gg1).
+TrainingResult train_scenario(const std::string& scenario, const std::string& selection, double exploit) {
+  auto game = compile(load_scenario(scenario));
+  TrainingConfig c;
+  c.learner.alpha = LearningRate::parse("constant:0.5");
+  c.learner.selection = SelectionRule::parse(selection);
+  c.steps = 50000;
+  c.exploit_prob = exploit;
+  c.seed = run_seed(1, 0);  // = nashgrid train --seed 1
+  c.metrics_every = c.steps;
+  c.keep_tables = false;
+  auto exact = exact_reference(game, c.learner.selection);
+  return train(game, c, &exact);
+}
+
+TEST(NashQOnScenarios, HuWellmanGridGame1LearnsTheExactStartQ) {
+  // Measured: |Q - Q*|_inf = 4.3e-14 at the start after 50000 explore-only steps.
+  auto r = train_scenario("hu-wellman-gg1", "welfare", 0.0);
+  EXPECT_LT(r.final_metrics.sup_norm, 1e-9);
+  EXPECT_EQ(r.final_metrics.equilibrium_match, 1);
+  EXPECT_NEAR(r.nash_conv->total, 0, 1e-9);
+}
+
+TEST(NashQOnScenarios, Paper1LearnsTheExactStartQWithThePapersRule) {
+  // Lemke-Howson's first equilibrium from label 0, half exploring, half exploiting.
+  // Measured: |Q - Q*|_inf = 2.8e-14 after 50000 steps.
+  auto r = train_scenario("paper-1", "first", 0.5);
+  EXPECT_LT(r.final_metrics.sup_norm, 1e-9);
+  EXPECT_EQ(r.final_metrics.equilibrium_match, 1);
+  EXPECT_NEAR(r.nash_conv->total, 0, 1e-9);
+}
+
+// A finding, pinned so that a change is noticed: on gg1 with the paper's rule (first from
+// label 0), Nash-Q settles on a *different* stationary equilibrium than Nash value iteration
+// with the same rule. Value iteration's tables make Lemke-Howson pick the asymmetric
+// equilibrium in which robot 1 never arrives (Q*(s0; Up, Up) = (0, 97.0299)), while the
+// learned tables, approached through other intermediate values, lead it to a symmetric one.
+// The learned profile is still an exact equilibrium of the game (NashConv 0) and its stage
+// policy at the start is one of the exact stage equilibria; only the Q tables differ.
+TEST(NashQOnScenarios, HuWellmanGridGame1WithLabel0FindsAnotherEquilibrium) {
+  auto r = train_scenario("hu-wellman-gg1", "first", 0.0);
+  EXPECT_NEAR(r.final_metrics.sup_norm, 97.0299, 1e-6);
+  // ... and it is one that value iteration reaches under another rule.
+  EXPECT_LT(r.final_metrics.sup_norm_nearest, 1e-9);
+  EXPECT_EQ(r.final_metrics.equilibrium_match_any, 1);
+  EXPECT_EQ(r.final_metrics.equilibrium_match, 1);
+  EXPECT_NEAR(r.nash_conv->total, 0, 1e-9);
+}
+
+}  // namespace
+}  // namespace nashgrid

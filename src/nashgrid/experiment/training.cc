@@ -1,0 +1,408 @@
+#include "nashgrid/experiment/training.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "nashgrid/analysis/nash_value_iteration.h"
+#include "nashgrid/core/error.h"
+#include "nashgrid/equilibrium/verify.h"
+#include "nashgrid/game/environment.h"
+
+namespace nashgrid {
+
+namespace {
+std::string hex(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%a", v);
+  return buf;
+}
+constexpr const char* kMagic = "nashgrid-training-checkpoint-v3";
+}  // namespace
+
+double ExactReference::tolerance() const {
+  if (start_q.empty()) return 0;
+  auto [lo, hi] = std::minmax_element(start_q.begin(), start_q.end());
+  return relative_tolerance * std::max(*hi - *lo, 1e-9);
+}
+
+namespace {
+// The start-state Q of Nash value iteration under `rule`; empty if it does not converge.
+std::vector<double> start_q_under(const StochasticGame& game, const SelectionRule& rule) {
+  NashValueIterationOptions o;
+  o.selection = rule;
+  auto vi = nash_value_iteration(game, o);
+  if (!vi.converged) return {};
+  const StateId s0 = game.start_state();
+  const std::size_t n = static_cast<std::size_t>(game.num_players());
+  return {vi.q.begin() + static_cast<long>(game.joint_offset(s0) * n),
+          vi.q.begin() + static_cast<long>((game.joint_offset(s0) + game.num_joint_actions(s0)) * n)};
+}
+}  // namespace
+
+ExactReference exact_reference(const StochasticGame& game, const SelectionRule& selection,
+                               double relative_tolerance, bool other_rules) {
+  ExactReference ref;
+  ref.start_q = start_q_under(game, selection);
+  if (ref.start_q.empty())
+    throw SolverError("Nash value iteration did not converge under " + selection.name() +
+                      ": no exact reference for the learning metrics");
+  ref.relative_tolerance = relative_tolerance;
+  if (!other_rules || game.num_states() > 200000) return ref;
+  std::vector<SelectionRule> rules;
+  const StateId s0 = game.start_state();
+  int labels = 0;
+  for (int p = 0; p < game.num_players(); ++p) labels += game.num_actions(s0, p);
+  for (int k = 0; k < labels; ++k) rules.push_back(SelectionRule::parse("first:" + std::to_string(k)));
+  rules.push_back(SelectionRule::parse("welfare"));
+  rules.push_back(SelectionRule::parse("maxmin"));
+  for (int p = 0; p < game.num_players(); ++p)
+    rules.push_back(SelectionRule::parse("own:" + std::to_string(p)));
+  auto same = [](const std::vector<double>& x, const std::vector<double>& y) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (std::abs(x[i] - y[i]) > 1e-9 * std::max(1.0, std::abs(x[i]))) return false;
+    return true;
+  };
+  for (const auto& rule : rules) {
+    std::vector<double> q;
+    try {
+      q = start_q_under(game, rule);
+    } catch (const Error&) {
+      continue;  // a rule that does not apply to some state (e.g. a label beyond its count)
+    }
+    if (q.empty() || same(q, ref.start_q)) continue;
+    bool seen = false;
+    for (const auto& o : ref.other_start_q) seen = seen || same(q, o);
+    if (!seen) ref.other_start_q.push_back(std::move(q));
+  }
+  return ref;
+}
+
+std::string TrainingConfig::describe() const {
+  std::string d = "algo=" + algorithm_name(learner.algorithm) + " alpha=" + learner.alpha.name() +
+                  " q_init=" + hex(learner.q_init) + " selection=" + learner.selection.name() +
+                  " wolf=" + hex(learner.wolf_delta_win) + "," + hex(learner.wolf_delta_lose) +
+                  " steps=" + std::to_string(steps) + " episodes=" + std::to_string(episodes) +
+                  " exploit_prob=" + hex(exploit_prob) + " seed=" + std::to_string(seed) +
+                  " max_episode_steps=" + std::to_string(max_episode_steps) +
+                  " metrics_every=" + std::to_string(metrics_every);
+  return d;
+}
+
+TrainingRun::TrainingRun(const StochasticGame& game, TrainingConfig config, const ExactReference* exact)
+    : game_(&game),
+      config_(std::move(config)),
+      exact_(exact),
+      rng_(config_.seed),
+      state_(game.start_state()) {
+  if (config_.steps <= 0 && config_.episodes <= 0)
+    throw InputError({"", 0, 0, "--steps"}, "give a positive number of steps or episodes");
+  if (!(config_.exploit_prob >= 0 && config_.exploit_prob <= 1))
+    throw InputError({"", 0, 0, "--exploit-prob"}, "the probability of exploiting must lie in [0, 1]");
+  if (config_.metrics_every <= 0) throw InputError({"", 0, 0, "--metrics-every"}, "must be positive");
+  if (config_.max_episode_steps < 0) throw InputError({"", 0, 0, "--max-episode-steps"}, "must be >= 0");
+  if (game.is_terminal(game.start_state())) throw ModelError("the start state is terminal: nothing to learn");
+  if (exact_ && exact_->start_q.size() !=
+                    static_cast<std::size_t>(game.num_joint_actions(game.start_state()) * game.num_players()))
+    throw ModelError("exact reference does not match the game's start state");
+  learner_ = make_learner(game, config_.learner);
+  returns_.assign(game.num_players(), 0.0);
+  discounted_.assign(game.num_players(), 0.0);
+}
+
+TrainingRun::~TrainingRun() = default;
+TrainingRun::TrainingRun(TrainingRun&&) noexcept = default;
+
+bool TrainingRun::done() const {
+  return config_.steps > 0 ? total_steps_ >= config_.steps : episodes_done_ >= config_.episodes;
+}
+
+void TrainingRun::play_step() {
+  const StateId s = state_;
+  // Exploit with probability exploit_prob; the draw is skipped at 0 and 1, where it
+  // could not change anything.
+  bool exploit =
+      config_.exploit_prob >= 1 || (config_.exploit_prob > 0 && rng_.uniform01() < config_.exploit_prob);
+  int joint =
+      exploit ? learner_->exploit(s, rng_)
+              : static_cast<int>(rng_.uniform_int(static_cast<std::uint64_t>(game_->num_joint_actions(s))));
+  const Transition& t = sample_transition(*game_, s, joint, rng_);
+  const auto& reward = game_->outcome_kind(t.kind).reward;
+  learner_->update(s, joint, reward, t.next);
+  for (std::size_t p = 0; p < returns_.size(); ++p) {
+    returns_[p] += reward[p];
+    discounted_[p] += discount_power_ * reward[p];
+  }
+  discount_power_ *= game_->discount();
+  ++total_steps_;
+  ++episode_steps_;
+  state_ = t.next;
+  const bool ended = game_->is_terminal(state_);
+  if (ended || (config_.max_episode_steps > 0 && episode_steps_ >= config_.max_episode_steps)) {
+    episodes_.push_back({episodes_done_, episode_steps_, !ended});
+    episode_returns_.insert(episode_returns_.end(), returns_.begin(), returns_.end());
+    episode_discounted_.insert(episode_discounted_.end(), discounted_.begin(), discounted_.end());
+    ++episodes_done_;
+    episode_steps_ = 0;
+    discount_power_ = 1;
+    std::fill(returns_.begin(), returns_.end(), 0.0);
+    std::fill(discounted_.begin(), discounted_.end(), 0.0);
+    state_ = game_->start_state();
+  }
+  if (total_steps_ % config_.metrics_every == 0) checkpoints_.push_back(measure());
+}
+
+std::int64_t TrainingRun::advance(std::int64_t max_steps) {
+  std::int64_t n = 0;
+  while (n < max_steps && !done()) {
+    play_step();
+    ++n;
+  }
+  return n;
+}
+
+CheckpointRecord TrainingRun::measure() {
+  const int n = game_->num_players();
+  const StateId s0 = game_->start_state();
+  const int joints0 = game_->num_joint_actions(s0);
+  CheckpointRecord c;
+  c.step = total_steps_;
+  c.episodes = episodes_done_;
+  c.avg_q_start.assign(n, 0.0);
+  c.avg_q_visited.assign(n, 0.0);
+  for (int a = 0; a < joints0; ++a)
+    for (int p = 0; p < n; ++p) c.avg_q_start[p] += learner_->q(s0, a, p);
+  for (int p = 0; p < n; ++p) c.avg_q_start[p] /= joints0;
+  for (StateId s = 0; s < game_->num_states(); ++s) {
+    if (game_->is_terminal(s)) continue;
+    for (int a = 0, m = game_->num_joint_actions(s); a < m; ++a) {
+      if (learner_->visits(s, a) == 0) continue;
+      ++c.visited_entries;
+      for (int p = 0; p < n; ++p) c.avg_q_visited[p] += learner_->q(s, a, p);
+    }
+  }
+  if (c.visited_entries > 0)
+    for (int p = 0; p < n; ++p) c.avg_q_visited[p] /= static_cast<double>(c.visited_entries);
+  if (exact_) {
+    c.sup_norm = 0;
+    NormalFormGame<double> stage;
+    {
+      std::vector<int> na(n);
+      for (int p = 0; p < n; ++p) na[p] = game_->num_actions(s0, p);
+      stage = NormalFormGame<double>(na);
+    }
+    for (int a = 0; a < joints0; ++a)
+      for (int p = 0; p < n; ++p) {
+        double exact = exact_->start_q[static_cast<std::size_t>(a) * n + p];
+        stage.payoff(a, p) = exact;
+        c.sup_norm = std::max(c.sup_norm, std::abs(learner_->q(s0, a, p) - exact));
+      }
+    std::size_t total = 0;
+    for (int p = 0; p < n; ++p) total += stage.num_actions(p);
+    std::vector<double> flat(total);
+    learner_->stage_strategies(s0, flat);
+    StrategyProfile<double> sigma(n);
+    std::size_t first = 0;
+    for (int p = 0; p < n; ++p) {
+      sigma[p].assign(flat.begin() + static_cast<long>(first),
+                      flat.begin() + static_cast<long>(first) + stage.num_actions(p));
+      first += stage.num_actions(p);
+    }
+    c.equilibrium_match = max_regret(stage, sigma) <= exact_->tolerance() ? 1 : 0;
+    c.sup_norm_nearest = c.sup_norm;
+    c.equilibrium_match_any = c.equilibrium_match;
+    for (const auto& other : exact_->other_start_q) {
+      double d = 0;
+      for (int a = 0; a < joints0; ++a)
+        for (int p = 0; p < n; ++p) {
+          const double x = other[static_cast<std::size_t>(a) * n + p];
+          stage.payoff(a, p) = x;
+          d = std::max(d, std::abs(learner_->q(s0, a, p) - x));
+        }
+      c.sup_norm_nearest = std::min(c.sup_norm_nearest, d);
+      auto [lo, hi] = std::minmax_element(other.begin(), other.end());
+      if (max_regret(stage, sigma) <= exact_->relative_tolerance * std::max(*hi - *lo, 1e-9))
+        c.equilibrium_match_any = 1;
+    }
+  } else {
+    c.sup_norm = c.sup_norm_nearest = std::numeric_limits<double>::quiet_NaN();
+  }
+  return c;
+}
+
+TrainingResult TrainingRun::finish() {
+  TrainingResult r;
+  r.config = config_;
+  r.algorithm = algorithm_name(config_.learner.algorithm);
+  r.steps = total_steps_;
+  r.episodes = episodes_;
+  r.episode_returns = episode_returns_;
+  r.episode_discounted_returns = episode_discounted_;
+  r.checkpoints = checkpoints_;
+  r.final_metrics = measure();
+  if (r.checkpoints.empty() || r.checkpoints.back().step != total_steps_)
+    r.checkpoints.push_back(r.final_metrics);
+  const int n = game_->num_players();
+  const StateId s0 = game_->start_state();
+  const int joints0 = game_->num_joint_actions(s0);
+  for (int a = 0; a < joints0; ++a)
+    for (int p = 0; p < n; ++p) r.start_q.push_back(learner_->q(s0, a, p));
+  StationaryPolicy policy(*game_);
+  for (StateId s = 0; s < game_->num_states(); ++s)
+    if (!game_->is_terminal(s)) learner_->stage_strategies(s, policy.state_strategies(s));
+  auto ss = policy.state_strategies(s0);
+  r.start_strategies.assign(ss.begin(), ss.end());
+  r.start_joint_policy.assign(joints0, 0.0);
+  learner_->stage_joint_policy(s0, r.start_joint_policy);
+  r.nash_conv = nash_conv(*game_, policy);
+  if (config_.keep_tables) {
+    r.q.resize(game_->total_joint_actions() * n);
+    r.visits.resize(game_->total_joint_actions());
+    for (StateId s = 0; s < game_->num_states(); ++s)
+      for (int a = 0, m = game_->num_joint_actions(s); a < m; ++a) {
+        std::size_t g = game_->joint_offset(s) + a;
+        r.visits[g] = learner_->visits(s, a);
+        for (int p = 0; p < n; ++p) r.q[g * n + p] = learner_->q(s, a, p);
+      }
+  }
+  return r;
+}
+
+std::uint64_t TrainingRun::fingerprint() const {
+  std::string text = config_.describe() + " players=" + std::to_string(game_->num_players()) +
+                     " states=" + std::to_string(game_->num_states()) +
+                     " joints=" + std::to_string(game_->total_joint_actions()) +
+                     " transitions=" + std::to_string(game_->num_transitions()) +
+                     " discount=" + hex(game_->discount()) + " start=" + std::to_string(game_->start_state());
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
+  for (unsigned char ch : text) {
+    h ^= ch;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+std::string TrainingRun::checkpoint() const {
+  StateWriter w;
+  w.tag(kMagic);
+  w.u64(fingerprint());
+  w.tag("counters");
+  w.i64(total_steps_);
+  w.i64(episode_steps_);
+  w.i64(episodes_done_);
+  w.i64(state_);
+  w.f64(discount_power_);
+  w.f64s(returns_);
+  w.f64s(discounted_);
+  w.tag("rng");
+  for (auto x : rng_.state()) w.u64(x);
+  w.tag("episodes");
+  w.u64(episodes_.size());
+  for (const auto& e : episodes_) {
+    w.i64(e.episode);
+    w.i64(e.length);
+    w.u64(e.truncated ? 1 : 0);
+  }
+  w.f64s(episode_returns_);
+  w.f64s(episode_discounted_);
+  w.tag("checkpoints");
+  w.u64(checkpoints_.size());
+  for (const auto& c : checkpoints_) {
+    w.i64(c.step);
+    w.i64(c.episodes);
+    w.f64s(c.avg_q_start);
+    w.f64s(c.avg_q_visited);
+    w.u64(c.visited_entries);
+    w.f64(c.sup_norm);
+    w.i64(c.equilibrium_match);
+    w.f64(c.sup_norm_nearest);
+    w.i64(c.equilibrium_match_any);
+  }
+  w.tag("learner");
+  learner_->save(w);
+  w.tag("end");
+  return w.text();
+}
+
+void TrainingRun::restore(const std::string& text, const std::string& source) {
+  StateReader r(text, source);
+  r.tag(kMagic);
+  if (r.u64() != fingerprint())
+    throw InputError({source, 0, 0, ""},
+                     "this checkpoint belongs to another run (different scenario or options); "
+                     "resume with exactly the options of the interrupted run");
+  r.tag("counters");
+  total_steps_ = r.i64();
+  episode_steps_ = r.i64();
+  episodes_done_ = r.i64();
+  auto s = r.i64();
+  if (s < 0 || s >= game_->num_states() || game_->is_terminal(static_cast<StateId>(s)))
+    throw InputError({source, 0, 0, "counters"}, "bad state in checkpoint");
+  state_ = static_cast<StateId>(s);
+  discount_power_ = r.f64();
+  r.f64s(returns_);
+  r.f64s(discounted_);
+  r.tag("rng");
+  std::array<std::uint64_t, 4> st;
+  for (auto& x : st) x = r.u64();
+  rng_.set_state(st);
+  r.tag("episodes");
+  auto count = [&](std::uint64_t k) {
+    if (k > text.size())
+      throw InputError({source, 0, 0, ""}, "checkpoint is damaged: impossible record count");
+    return k;
+  };
+  episodes_.resize(count(r.u64()));
+  for (auto& e : episodes_) {
+    e.episode = r.i64();
+    e.length = r.i64();
+    e.truncated = r.u64() != 0;
+  }
+  episode_returns_ = r.f64s();
+  episode_discounted_ = r.f64s();
+  if (episode_returns_.size() != episodes_.size() * returns_.size() ||
+      episode_discounted_.size() != episode_returns_.size())
+    throw InputError({source, 0, 0, "episodes"}, "checkpoint is damaged: returns do not match the episodes");
+  r.tag("checkpoints");
+  checkpoints_.resize(count(r.u64()));
+  for (auto& c : checkpoints_) {
+    c.step = r.i64();
+    c.episodes = r.i64();
+    c.avg_q_start = r.f64s();
+    c.avg_q_visited = r.f64s();
+    c.visited_entries = r.u64();
+    c.sup_norm = r.f64();
+    c.equilibrium_match = static_cast<int>(r.i64());
+    c.sup_norm_nearest = r.f64();
+    c.equilibrium_match_any = static_cast<int>(r.i64());
+  }
+  r.tag("learner");
+  learner_->load(r);
+  r.tag("end");
+}
+
+TrainingResult train(const StochasticGame& game, const TrainingConfig& config, const ExactReference* exact,
+                     const std::function<void(std::int64_t)>& progress) {
+  TrainingRun run(game, config, exact);
+  constexpr std::int64_t kChunk = 1 << 14;
+  while (!run.done()) {
+    std::int64_t n = run.advance(kChunk);
+    if (progress) progress(n);
+  }
+  return run.finish();
+}
+
+CompletedEpisodes completed_episodes(const TrainingResult& r) {
+  double total = 0;
+  CompletedEpisodes out;
+  for (const auto& e : r.episodes)
+    if (!e.truncated) {
+      total += static_cast<double>(e.length);
+      ++out.count;
+    }
+  out.mean_length = out.count ? total / static_cast<double>(out.count) : std::nan("");
+  return out;
+}
+
+}  // namespace nashgrid

@@ -1,0 +1,241 @@
+#include "nashgrid/report/paper_comparison.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "nashgrid/analysis/policy_evaluation.h"
+#include "nashgrid/analysis/stage_table.h"
+#include "nashgrid/analysis/stationary_policy.h"
+#include "nashgrid/analysis/sweep.h"
+#include "nashgrid/core/error.h"
+#include "nashgrid/game/compile.h"
+
+namespace nashgrid {
+
+namespace detail {
+extern const char kPublishedJson[];
+}
+
+namespace {
+using json = nlohmann::ordered_json;
+constexpr const char* kPublishedSource = "<builtin:data/paper_published.json>";
+}  // namespace
+
+const json& published_data() {
+  static const json data = [] {
+    try {
+      return json::parse(std::string(detail::kPublishedJson));
+    } catch (const json::exception& e) {
+      throw InputError({kPublishedSource, 0, 0, ""}, std::string("not valid JSON: ") + e.what());
+    }
+  }();
+  return data;
+}
+
+std::string exact_text(const Rational& q) {
+  std::string e = to_string(q);
+  if (q.get_den() == 1) return e;
+  return fmt::format("{} ({:.6g})", e, nearest_double(q));
+}
+
+namespace {
+double unit_of(const std::string& text) {
+  auto dot = text.find('.');
+  if (text.find('/') != std::string::npos) return 1e-9;
+  if (dot == std::string::npos) return 1;
+  return std::pow(10.0, -static_cast<double>(text.size() - dot - 1));
+}
+
+std::optional<Rational> rational_of(const json& j) {
+  if (j.is_number()) return rational_from_double(j.get<double>());
+  if (j.is_string()) return parse_rational(j.get<std::string>());
+  return std::nullopt;
+}
+
+}  // namespace
+
+// Why our exact value and the paper's differ, where the difference has a recognisable cause.
+std::string difference_reason(const Rational& ours, double published, double decimals_unit, double beta) {
+  const double o = nearest_double(ours);
+  if (std::abs(o - published) <= decimals_unit / 2 + 1e-12) return "agrees to the published precision";
+  if (std::abs(o * beta - published) <= decimals_unit / 2 + 1e-9)
+    return "one discount step too many: the published number is ours times the discount (a reward that comes "
+           "with the k-th move is worth beta^(k-1) of it, the paper counts beta^k)";
+  if (std::abs(o / beta - published) <= decimals_unit / 2 + 1e-9)
+    return "the paper discounts once too few: a reward that arrives with the k-th move is discounted k-1 "
+           "times";
+  if (std::abs(o * beta * beta - published) <= decimals_unit / 2 + 1e-9)
+    return "the paper discounts twice more than the rules do";
+  return "differs: the published number does not follow from the scenario's rules (ours is computed and "
+         "certified exactly)";
+}
+
+std::vector<PaperComparison> compare_with_paper(const std::string& scenario, const ParamOverrides& overrides,
+                                                const StochasticGame& g, const Certificate& c) {
+  const std::string path = kPublishedSource;
+  const json& data = published_data();
+  if (!data.contains(scenario))
+    throw InputError({path, 0, 0, scenario},
+                     "no published values for this scenario (only paper-1 and paper-2 have them)");
+  const double beta = g.discount();
+  const int n = g.num_players();
+  std::vector<PaperComparison> out;
+  auto state_of = [&](const std::string& label, const std::string& field) {
+    auto s = g.find_state_by_label(label);
+    if (!s) throw InputError({path, 0, 0, field}, "no state " + label + " in " + scenario);
+    return *s;
+  };
+  auto add = [&](const std::string& what, const std::string& label, const Rational& ours, const json& pub) {
+    PaperComparison cmp;
+    cmp.what = what;
+    cmp.state = label;
+    cmp.ours = exact_text(ours);
+    if (pub.is_null()) {
+      cmp.published = "(no number: a formula)";
+      cmp.reason = "the paper gives only a formula here";
+      out.push_back(cmp);
+      return;
+    }
+    std::string text = pub.is_string() ? pub.get<std::string>() : pub.dump();
+    cmp.published = text;
+    auto p = rational_of(pub);
+    if (!p) {
+      cmp.reason = "unreadable published value";
+    } else {
+      double unit = unit_of(text);
+      if (text.find('/') != std::string::npos) {
+        cmp.differs = *p != ours;
+        cmp.reason = cmp.differs ? difference_reason(ours, nearest_double(*p), 0, beta) : "agrees exactly";
+      } else {
+        cmp.differs = std::abs(nearest_double(ours) - nearest_double(*p)) > unit / 2 + 1e-12;
+        cmp.reason = difference_reason(ours, nearest_double(*p), unit, beta);
+      }
+    }
+    out.push_back(cmp);
+  };
+  const json& sc = data[scenario];
+  for (const auto& v : sc.value("values", json::array())) {
+    std::string label = v.at("state");
+    StateId s = state_of(label, scenario + ".values");
+    int p = v.at("player").get<int>() - 1;
+    if (p < 0 || p >= n) continue;
+    add(v.value("what", "value"), label, c.values[static_cast<std::size_t>(s) * n + p], v.at("published"));
+  }
+  for (const auto& t : sc.value("q", json::array())) {
+    std::string label = t.at("state");
+    StateId s = state_of(label, scenario + ".q");
+    auto q = state_q_exact(g, s, c.values);
+    std::vector<int> local;
+    bool ok = true;
+    for (int p = 0; p < n && ok; ++p) {
+      std::string name = t.at("actions").at(p);
+      auto legal = g.legal_actions(s, p);
+      auto it = std::find_if(legal.begin(), legal.end(), [&](auto a) { return g.action_names()[a] == name; });
+      if (it == legal.end()) ok = false;
+      local.push_back(static_cast<int>(it - legal.begin()));
+    }
+    std::string what = t.value("what", "Q") + " (" + t.at("actions").at(0).get<std::string>() + ", " +
+                       t.at("actions").at(1).get<std::string>() + ")";
+    if (!ok) {
+      out.push_back(
+          {what, label, "-", t.at("published").dump(), "the paper's action is not a legal move here", true});
+      continue;
+    }
+    int j = g.joint_index(s, local);
+    // One row per table cell: the players' numbers side by side.
+    std::size_t first = out.size();
+    for (int p = 0; p < n; ++p)
+      add(what, label, q[static_cast<std::size_t>(j) * n + p], t.at("published").at(p));
+    PaperComparison merged = out[first];
+    bool same_reason = true;
+    for (std::size_t k = first + 1; k < out.size(); ++k) {
+      merged.ours += ", " + out[k].ours;
+      merged.published += ", " + out[k].published;
+      merged.differs = merged.differs || out[k].differs;
+      same_reason = same_reason && out[k].reason == out[first].reason;
+    }
+    if (!same_reason) {  // name the robots whose numbers differ, and why
+      merged.reason.clear();
+      for (std::size_t k = first; k < out.size(); ++k)
+        if (out[k].differs)
+          merged.reason += (merged.reason.empty() ? "" : "; ") + std::string("robot ") +
+                           std::to_string(k - first + 1) + ": " + out[k].reason;
+    }
+    out.resize(first);
+    out.push_back(merged);
+  }
+  for (const auto& cl : sc.value("claims", json::array())) {
+    std::string label = cl.at("state");
+    StateId s = state_of(label, scenario + ".claims");
+    StageTable t = stage_table(g, c, s);
+    int pure = 0;
+    std::string names;
+    for (const auto& e : t.equilibria) {
+      bool is_pure = true;
+      for (const auto& st : e.strategies)
+        for (const auto& x : st)
+          if (sgn(x) > 0 && x != 1) is_pure = false;
+      if (!is_pure) continue;
+      ++pure;
+      names += (names.empty() ? "" : ", ") + describe_strategies(g, s, e.strategies);
+    }
+    int claimed = cl.at("pure_equilibria").get<int>();
+    PaperComparison cmp{cl.value("what", "claim") + ": pure stage equilibria",
+                        label,
+                        std::to_string(pure),
+                        std::to_string(claimed),
+                        "",
+                        pure != claimed};
+    cmp.reason = pure == claimed ? "agrees"
+                                 : "the exact table has " + std::to_string(pure) + " pure equilibria" +
+                                       (names.empty() ? "" : ": " + names);
+    out.push_back(cmp);
+  }
+  for (const auto& th : sc.value("thresholds", json::array())) {
+    std::string param = th.at("param"), label = th.at("state");
+    SweepOptions so;
+    so.param = param;
+    so.states = {label};
+    auto f = parse_rational(th.at("from").get<std::string>()),
+         t = parse_rational(th.at("to").get<std::string>()),
+         st = parse_rational(th.at("step").get<std::string>());
+    if (!f || !t || !st) throw InputError({path, 0, 0, scenario + ".thresholds"}, "bad sweep range");
+    so.from = *f;
+    so.to = *t;
+    so.step = *st;
+    auto res = sweep(
+        [&](const Rational& x) {
+          ParamOverrides ov = overrides;
+          ov[param] = x;
+          return compile(load_scenario(scenario, ov));
+        },
+        so);
+    PaperComparison cmp;
+    cmp.what = th.value("what", "threshold") + " [" + param + " swept " + to_string(so.from) + ".." +
+               to_string(so.to) + "]";
+    cmp.state = label;
+    // A null published value is the claim that the equilibrium never changes in the range.
+    cmp.published = th.at("published").is_null() ? "no change" : th.at("published").get<std::string>();
+    auto pub = parse_rational(cmp.published);
+    bool match = th.at("published").is_null() && res.thresholds.empty();
+    for (const auto& x : res.thresholds) {
+      cmp.ours += (cmp.ours.empty() ? "" : "; ") +
+                  (x.exact ? to_string(*x.exact) : fmt::format("{:.10g}", x.value)) + " " + x.before +
+                  " -> " + x.after;
+      if (pub && x.exact && *x.exact == *pub) match = true;
+    }
+    if (cmp.ours.empty()) cmp.ours = "no change of equilibrium in the range";
+    cmp.differs = !match;
+    cmp.reason =
+        match ? "agrees exactly"
+              : "the equilibrium at this state changes where shown (or nowhere in the range), not at the "
+                "published value";
+    out.push_back(cmp);
+  }
+  return out;
+}
+
+}  // namespace nashgrid

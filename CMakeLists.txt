@@ -27,11 +27,44 @@ if(NASHGRID_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The nashgrid command is linked statically (not under the sanitizers, which need shared
+# libraries): loading and relocating its 16 shared libraries (CLP, CoinUtils, LAPACK,
+# libgfortran, yaml-cpp, ...) took most of a small command's ~20 ms (docs/performance.md).
+# Every layer then links the static archives, which Debian ships for each dependency.
+option(NASHGRID_STATIC_COMMAND "Link the nashgrid command statically (fast start-up)" ON)
+if(NASHGRID_SANITIZE)
+  set(NASHGRID_STATIC_COMMAND OFF)
+endif()
+
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
+# pkg_check_modules caches the library paths it found; find them again, so that switching
+# between static and shared archives (or an older build folder) takes effect.
+get_cmake_property(nashgrid_cache_vars CACHE_VARIABLES)
+foreach(v ${nashgrid_cache_vars})
+  if(v MATCHES "^pkgcfg_lib_(GMPXX|CLP)_")
+    unset(${v} CACHE)
+  endif()
+endforeach()
+if(NASHGRID_STATIC_COMMAND)
+  # the C library's libm stays shared for everything but the static command (-lm)
+  set(pkgcfg_lib_CLP_m m CACHE FILEPATH "libm, linked by name")
+  set(nashgrid_saved_suffixes ${CMAKE_FIND_LIBRARY_SUFFIXES})
+  set(CMAKE_FIND_LIBRARY_SUFFIXES .a)
+endif()
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx gmp)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 find_package(yaml-cpp REQUIRED)
+set(NASHGRID_YAML_CPP yaml-cpp)
+set(NASHGRID_CLP_EXTRA "")
+if(NASHGRID_STATIC_COMMAND)
+  find_library(NASHGRID_YAML_CPP_ARCHIVE yaml-cpp REQUIRED)
+  set(NASHGRID_YAML_CPP ${NASHGRID_YAML_CPP_ARCHIVE})
+  # the static LAPACK that CoinUtils uses is Fortran
+  set(NASHGRID_CLP_EXTRA gfortran quadmath)
+  set(CMAKE_FIND_LIBRARY_SUFFIXES ${nashgrid_saved_suffixes})
+endif()
+# fmt as a header-only library: Debian ships no static libfmt.
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -69,9 +102,9 @@ function(nashgrid_layer name)
 endfunction()
 
 nashgrid_layer(core DEPS PkgConfig::GMPXX)
-nashgrid_layer(equilibrium DEPS nashgrid_core PRIVATE_DEPS PkgConfig::CLP)
+nashgrid_layer(equilibrium DEPS nashgrid_core PRIVATE_DEPS PkgConfig::CLP ${NASHGRID_CLP_EXTRA})
 nashgrid_layer(topology DEPS nashgrid_core)
-nashgrid_layer(scenario DEPS nashgrid_topology PRIVATE_DEPS yaml-cpp)
+nashgrid_layer(scenario DEPS nashgrid_topology PRIVATE_DEPS ${NASHGRID_YAML_CPP})
 # The built-in scenarios are scenarios/*.yaml, embedded into the scenario library at build time.
 file(GLOB NASHGRID_SCENARIO_YAML CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.yaml)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios_data.cc
@@ -86,8 +119,8 @@ nashgrid_layer(game DEPS nashgrid_scenario)
 nashgrid_layer(analysis DEPS nashgrid_game nashgrid_equilibrium)
 nashgrid_layer(learning DEPS nashgrid_game nashgrid_equilibrium)
 nashgrid_layer(experiment DEPS nashgrid_learning nashgrid_analysis Threads::Threads
-               PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
-nashgrid_layer(report DEPS nashgrid_experiment nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
+               PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt-header-only)
+nashgrid_layer(report DEPS nashgrid_experiment nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt-header-only)
 # The paper's published numbers travel inside the report library (compared, never expected).
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_published_data.cc
   COMMAND ${CMAKE_COMMAND} -DFILE=${CMAKE_CURRENT_SOURCE_DIR}/data/paper_published.json
@@ -108,7 +141,16 @@ target_link_libraries(nashgrid_all INTERFACE ${NASHGRID_LAYERS})
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${NASHGRID_SRC}/cli/*.cc)
 list(FILTER cli_srcs EXCLUDE REGEX "_test\\.cc$")
 add_executable(nashgrid ${cli_srcs})
-target_link_libraries(nashgrid PRIVATE nashgrid_all CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(nashgrid PRIVATE nashgrid_all CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt-header-only)
+if(NASHGRID_STATIC_COMMAND)
+  # libgfortran (under the static LAPACK) calls the POSIX thread functions through weak
+  # references, which a static link leaves at address 0 unless something else pulls them in
+  # (it crashed closing its units at exit): pull them in.
+  set(nashgrid_pthread_weak cond_broadcast cond_destroy cond_init cond_wait create getspecific join
+      key_create key_delete mutex_destroy mutex_init mutex_lock mutex_trylock mutex_unlock self setspecific)
+  list(TRANSFORM nashgrid_pthread_weak PREPEND "LINKER:-u,pthread_")
+  target_link_options(nashgrid PRIVATE -static ${nashgrid_pthread_weak})
+endif()
 
 # The command is installed but not exported: nashgrid::nashgrid names the whole library.
 install(TARGETS nashgrid RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -144,7 +186,7 @@ if(NASHGRID_TESTS)
         target_link_libraries(${layer}_test PRIVATE nashgrid_${layer})
       endif()
       target_link_libraries(${layer}_test PRIVATE GTest::gtest GTest::gtest_main
-                            GTest::gmock rapidcheck nlohmann_json::nlohmann_json fmt::fmt)
+                            GTest::gmock rapidcheck nlohmann_json::nlohmann_json fmt::fmt-header-only)
       target_compile_definitions(${layer}_test PRIVATE
         NASHGRID_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
       # rapidcheck draws a fresh seed per run unless told; under CTest every property test runs
@@ -177,4 +219,8 @@ if(NASHGRID_BENCH)
     add_executable(bench_${bname} ${b})
     target_link_libraries(bench_${bname} PRIVATE nashgrid_all benchmark::benchmark)
   endforeach()
+  # The command end to end: it runs the built nashgrid.
+  target_compile_definitions(bench_command_bench PRIVATE NASHGRID_BINARY="$<TARGET_FILE:nashgrid>"
+                             NASHGRID_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_dependencies(bench_command_bench nashgrid)
 endif()

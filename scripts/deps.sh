@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
   libgmp-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-  coinor-libclp-dev
+  coinor-libclp-dev libgfortran-12-dev
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   lrslib gnuplot-nox
   "$@"

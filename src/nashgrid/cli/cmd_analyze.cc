@@ -26,7 +26,7 @@ struct Options {
   std::string output;
 };
 
-const bool registered = register_command(40, [](CLI::App& app) {
+const bool registered = register_command(40, "analyze", [](CLI::App& app) {
   auto* cmd =
       app.add_subcommand("analyze", "Solve a scenario exactly: Nash Q tables, certified equilibria, paths");
   auto o = std::make_shared<Options>();

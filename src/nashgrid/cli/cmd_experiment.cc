@@ -145,7 +145,7 @@ void compare(const ExperimentArgs& a) {
   write_comparison(r, out_dir(a, "compare"), "compare", a.scenario.scenario);
 }
 
-const bool registered = register_command(61, [](CLI::App& app) {
+const bool registered = register_command(61, "experiment", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("experiment",
                                  "the paper's learning experiments (Sec. VI) and algorithm comparisons");
   cmd->require_subcommand(1);

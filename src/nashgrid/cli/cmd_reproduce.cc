@@ -10,7 +10,7 @@
 namespace nashgrid::cli {
 namespace {
 
-const bool registered = register_command(5, [](CLI::App& app) {
+const bool registered = register_command(5, "reproduce", [](CLI::App& app) {
   auto* cmd =
       app.add_subcommand("reproduce",
                          "Recompute the whole paper (Tables 1-4, thresholds, Fig. 7-8, convergence, future "

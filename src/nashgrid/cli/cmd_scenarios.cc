@@ -10,7 +10,7 @@
 namespace nashgrid::cli {
 namespace {
 
-const bool registered = register_command(10, [](CLI::App& app) {
+const bool registered = register_command(10, "scenarios", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("scenarios", "List the built-in scenarios");
   auto names_only = std::make_shared<bool>(false);
   cmd->add_flag("--names", *names_only, "print only the names, one per line");

@@ -12,7 +12,7 @@
 namespace nashgrid::cli {
 namespace {
 
-const bool registered = register_command(20, [](CLI::App& app) {
+const bool registered = register_command(20, "show", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("show", "Draw a scenario's map and state its rules and game size");
   auto args = std::make_shared<ScenarioArgs>();
   add_scenario_args(cmd, *args);

@@ -32,7 +32,7 @@ std::pair<std::int64_t, std::int64_t> bucket(std::int64_t len) {
   return {lo + 1, hi};
 }
 
-const bool registered = register_command(40, [](CLI::App& app) {
+const bool registered = register_command(40, "simulate", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("simulate", "Play random episodes and report episode lengths");
   auto a = std::make_shared<SimulateArgs>();
   add_scenario_args(cmd, a->scenario);

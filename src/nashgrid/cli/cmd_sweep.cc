@@ -66,7 +66,7 @@ ParamSpec parse_param(const std::string& text) {
 
 json number_pair(const Rational& q) { return json(nearest_double(q)); }
 
-const bool registered = register_command(41, [](CLI::App& app) {
+const bool registered = register_command(41, "sweep", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep",
                                  "Solve a scenario over a range of one parameter and locate where the "
                                  "equilibrium changes");

@@ -73,7 +73,7 @@ void run_train(const TrainArgs& a) {
   std::cout << training_summary_line(game, result);
 }
 
-const bool registered = register_command(60, [](CLI::App& app) {
+const bool registered = register_command(60, "train", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("train", "learn a scenario with Nash-Q or a baseline algorithm (self-play)");
   auto args = std::make_shared<TrainArgs>();
   add_scenario_args(cmd, args->scenario);

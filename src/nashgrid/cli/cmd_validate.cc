@@ -11,7 +11,7 @@
 namespace nashgrid::cli {
 namespace {
 
-const bool registered = register_command(30, [](CLI::App& app) {
+const bool registered = register_command(30, "validate", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("validate", "Check a scenario file: load it, compile it, report its size");
   auto args = std::make_shared<ScenarioArgs>();
   add_scenario_args(cmd, *args);

@@ -8,8 +8,11 @@
 
 namespace nashgrid::cli {
 
-// `setup` adds the subcommand (with its options and callback) to the top-level app.
-// `order` sets the order in --help.
+// `setup` adds the subcommand `name` (with its options and callback) to the top-level app.
+// `order` sets the order in --help. Only the subcommand a run names is set up (all of them for
+// --help and errors): setting up every option of every subcommand was a third of the start-up.
+bool register_command(int order, const char* name, std::function<void(CLI::App& app)> setup);
+// The same for a subcommand whose name is not given: always set up.
 bool register_command(int order, std::function<void(CLI::App& app)> setup);
 
 // Writes text to stdout, or atomically to `path` when it is non-empty.

@@ -1,4 +1,5 @@
 // nashgrid: game-theoretic multi-robot motion on grids (see README.md).
+#include <cstring>
 #include <iostream>
 #include <vector>
 
@@ -11,6 +12,7 @@ namespace nashgrid::cli {
 namespace {
 struct Entry {
   int order;
+  const char* name;  // nullptr: unknown until set up
   std::function<void(CLI::App&)> setup;
 };
 std::vector<Entry>& registry() {
@@ -19,9 +21,13 @@ std::vector<Entry>& registry() {
 }
 }  // namespace
 
-bool register_command(int order, std::function<void(CLI::App& app)> setup) {
-  registry().push_back({order, std::move(setup)});
+bool register_command(int order, const char* name, std::function<void(CLI::App& app)> setup) {
+  registry().push_back({order, name, std::move(setup)});
   return true;
+}
+
+bool register_command(int order, std::function<void(CLI::App& app)> setup) {
+  return register_command(order, nullptr, std::move(setup));
 }
 
 void emit(const std::string& text, const std::string& path) {
@@ -41,7 +47,14 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "nashgrid 0.1.0");
   auto& entries = cli::registry();
   std::stable_sort(entries.begin(), entries.end(), [](auto& a, auto& b) { return a.order < b.order; });
-  for (auto& e : entries) e.setup(app);
+  // A run that names a subcommand sets up that one alone (and those of unknown name); --help,
+  // --version and mistakes see them all, so their messages are unchanged.
+  const char* named = nullptr;
+  if (argc > 1)
+    for (const auto& e : entries)
+      if (e.name != nullptr && std::strcmp(e.name, argv[1]) == 0) named = e.name;
+  for (auto& e : entries)
+    if (named == nullptr || e.name == nullptr || e.name == named) e.setup(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

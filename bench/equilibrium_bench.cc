@@ -101,6 +101,25 @@ void BM_AllExtremeEquilibriaExact(benchmark::State& st) {
 }
 BENCHMARK(BM_AllExtremeEquilibriaExact)->Args({6, 0})->Args({6, 1})->Args({6, 2})->Args({8, 0});
 
+// The two exact methods side by side (extreme_equilibria() picks by size, see
+// kReverseSearchFromActions): breadth-first search storing every basis, and reverse search.
+template <std::vector<Equilibrium<Rational>> (*Method)(const Bimatrix<Rational>&)>
+void all_extreme(benchmark::State& st) {
+  const auto gs = exact_games(static_cast<int>(st.range(0)), static_cast<int>(st.range(1)), 2);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    const auto eqs = Method(gs[k++ % kPool]);
+    benchmark::DoNotOptimize(eqs.data());
+  }
+}
+std::vector<Equilibrium<Rational>> reverse_search(const Bimatrix<Rational>& g) {
+  return extreme_equilibria_reverse_search(g);
+}
+void BM_AllExtremeBreadthFirst(benchmark::State& st) { all_extreme<extreme_equilibria_breadth_first>(st); }
+void BM_AllExtremeReverseSearch(benchmark::State& st) { all_extreme<reverse_search>(st); }
+BENCHMARK(BM_AllExtremeBreadthFirst)->Args({6, 0})->Args({8, 0})->Args({10, 0})->Args({12, 0})->Args({8, 1});
+BENCHMARK(BM_AllExtremeReverseSearch)->Args({6, 0})->Args({8, 0})->Args({10, 0})->Args({12, 0})->Args({8, 1});
+
 void BM_AllExtremeEquilibriaDouble(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   const auto gs = double_games(n, 3);

@@ -36,6 +36,7 @@ struct SolveArgs {
   bool exact = false;
   std::string format = "text";
   int jobs = 1;
+  std::size_t max_memory_mib = 0;
 };
 
 // One solved game, already formatted.
@@ -136,7 +137,9 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
         throw InputError(
             SourceLocation{file, 0, 0, "--label"},
             "label " + std::to_string(a.label) + " is outside 0.." + std::to_string(b.rows + b.cols - 1));
-      const auto eqs = m == "lh" ? std::vector{lemke_howson(b, a.label)} : extreme_equilibria(b);
+      EnumerationControl control;
+      control.max_memory = a.max_memory_mib << 20;
+      const auto eqs = m == "lh" ? std::vector{lemke_howson(b, a.label)} : extreme_equilibria(b, control);
       if (a.exact)
         add_profiles(eqs, "NE", out);
       else
@@ -183,6 +186,8 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
   } catch (const InputError& e) {
     out.error = e.what();
     if (e.where().file.empty()) out.error = file + ": " + out.error;
+  } catch (const ResourceLimitError& e) {
+    out.error = file + ": " + e.what() + " (raise --max-memory)";
   } catch (const Error& e) {
     out.error = file + ": " + e.what();
   }
@@ -247,7 +252,7 @@ void run(const SolveArgs& a) {
                                            " game file(s) could not be solved (see above)");
 }
 
-const bool registered = register_command(60, [](CLI::App& app) {
+const bool registered = register_command(60, "solve", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("solve", "Equilibria of strategic-form games in Gambit's .nfg format");
   auto a = std::make_shared<SolveArgs>();
   cmd->add_option("files", a->inputs, ".nfg files or folders of them (solved in order)")->required();
@@ -264,6 +269,9 @@ const bool registered = register_command(60, [](CLI::App& app) {
   cmd->add_option("--format", a->format, "text (Gambit's NE,... lines) or json")
       ->check(CLI::IsMember({"text", "json"}));
   cmd->add_option("--jobs", a->jobs, "games solved in parallel")->check(CLI::Range(1, 256));
+  cmd->add_option("--max-memory", a->max_memory_mib,
+                  "MiB that --method all may hold per game (0: no limit); games of 11 or more actions per "
+                  "player are enumerated by reverse search, whose memory does not grow with the vertices");
   cmd->callback([a] { run(*a); });
 });
 

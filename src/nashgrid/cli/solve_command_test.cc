@@ -6,6 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "nashgrid/core/random.h"
+#include "nashgrid/equilibrium/vertex_enumeration.h"
+
 namespace {
 
 struct Run {
@@ -43,6 +46,34 @@ TEST(SolveCommand, GambitLinesExactAndRounded) {
   r = run(data("three_player_cycle.nfg") + " --method pure");
   EXPECT_EQ(r.code, 0);
   EXPECT_EQ(r.out, "");
+}
+
+TEST(SolveCommand, LargeGamesByReverseSearchUnderAMemoryLimit) {
+  // 12x12 is enumerated by reverse search; the same lines as the breadth-first reference.
+  using namespace nashgrid;
+  ASSERT_TRUE(use_reverse_search(12, 12));
+  Rng rng(12);
+  Bimatrix<Rational> g(12, 12);
+  std::string nfg = "NFG 1 R \"12x12\" { \"1\" \"2\" } { 12 12 }\n";
+  for (auto* v : {&g.a, &g.b})
+    for (auto& q : *v) q = static_cast<long>(rng.uniform_int(100));
+  for (int j = 0; j < 12; ++j)
+    for (int i = 0; i < 12; ++i) nfg += to_string(g.A(i, j)) + " " + to_string(g.B(i, j)) + " ";
+  const std::string file = testing::TempDir() + "/nashgrid_12x12.nfg";
+  FILE* f = std::fopen(file.c_str(), "w");
+  std::fputs(nfg.c_str(), f);
+  std::fclose(f);
+  std::string expected;
+  for (const auto& e : extreme_equilibria_breadth_first(g)) {
+    expected += "NE";
+    for (const auto& s : e.strategies)
+      for (const auto& v : s) expected += "," + to_string(v);
+    expected += "\n";
+  }
+  const auto r = run(file + " --method all --exact --max-memory 16");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.out, expected);
+  std::remove(file.c_str());
 }
 
 TEST(SolveCommand, Json) {

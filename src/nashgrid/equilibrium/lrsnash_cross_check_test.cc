@@ -103,5 +103,33 @@ TEST(LrsnashCrossCheck, ExtremeEquilibriaEqualLrsnashAndContainLemkeHowson) {
   std::filesystem::remove_all(dir);
 }
 
+// The same comparison above the size where extreme_equilibria() switches to reverse search.
+TEST(LrsnashCrossCheck, ReverseSearchEqualsLrsnashOnLargerGames) {
+  if (!std::filesystem::exists(kLrsnash)) GTEST_SKIP() << "lrsnash not installed (Debian package lrslib)";
+  const int games = std::getenv("NASHGRID_SANITIZED") ? 2 : 6;
+  const auto dir = std::filesystem::temp_directory_path() / ("nashgrid_lrs_rs_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  Rng rng(20261216);
+  std::vector<Bimatrix<Rational>> gs;
+  for (int t = 0; t < games; ++t) {
+    const int m = kReverseSearchFromActions, n = kReverseSearchFromActions + t % 2;
+    gs.push_back(random_game(rng, m, n, t % 3 == 0 ? 1 : 2));
+    std::ofstream(dir / (std::to_string(t) + ".lrs")) << to_lrsnash_input(gs.back());
+  }
+  run_lrsnash_on_folder(dir);
+  for (int t = 0; t < games; ++t) {
+    const auto& g = gs[t];
+    ASSERT_TRUE(use_reverse_search(g.rows, g.cols));
+    std::set<Key, KeyLess> a, b;
+    for (const auto& e : extreme_equilibria(g))
+      EXPECT_TRUE(a.insert({e.strategies[0], e.strategies[1]}).second);
+    for (const auto& e : parse_lrsnash_output(slurp(dir / (std::to_string(t) + ".lrs.out")), g.rows, g.cols))
+      b.insert({e.strategies[0], e.strategies[1]});
+    EXPECT_FALSE(a.empty());
+    EXPECT_EQ(a, b) << "game " << t << ":\n" << to_lrsnash_input(g);
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace nashgrid

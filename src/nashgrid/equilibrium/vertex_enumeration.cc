@@ -6,6 +6,7 @@
 
 #include "nashgrid/core/error.h"
 #include "nashgrid/equilibrium/polytope_form.h"
+#include "nashgrid/equilibrium/reverse_search.h"
 #include "nashgrid/equilibrium/verify.h"
 
 namespace nashgrid {
@@ -82,6 +83,37 @@ void VertexSearch<Num>::run(const LexDictionary<Num>& start, int coord_first, in
     }
     ++head;
   }
+}
+
+static bool lex_greater(const std::vector<std::vector<Rational>>& s,
+                        const std::vector<std::vector<Rational>>& t) {
+  for (int p = 0; p < 2; ++p)
+    for (std::size_t a = 0; a < s[p].size(); ++a)
+      if (s[p][a] != t[p][a]) return s[p][a] > t[p][a];
+  return false;
+}
+
+void sort_extreme_equilibria(std::vector<Equilibrium<Rational>>& eqs) {
+  std::sort(eqs.begin(), eqs.end(),
+            [](const auto& e, const auto& f) { return lex_greater(e.strategies, f.strategies); });
+}
+
+// u_0 = x^T A y via a best response row of the support; exact.
+Rational exact_payoff(const Bimatrix<Rational>& g, const std::vector<Rational>& x,
+                      const std::vector<Rational>& y, bool row_player) {
+  Rational u = 0;
+  if (row_player) {
+    int i = 0;
+    while (x[i] == 0) ++i;
+    for (int j = 0; j < g.cols; ++j)
+      if (y[j] != 0) u += g.A(i, j) * y[j];
+  } else {
+    int j = 0;
+    while (y[j] == 0) ++j;
+    for (int i = 0; i < g.rows; ++i)
+      if (x[i] != 0) u += g.B(i, j) * x[i];
+  }
+  return u;
 }
 
 template class VertexSearch<double>;
@@ -203,31 +235,6 @@ std::vector<Equilibrium<Rational>> exact_equilibria(const Bimatrix<Rational>& ga
   return equilibria_from(wz, game);
 }
 
-bool lex_greater(const std::vector<std::vector<Rational>>& s, const std::vector<std::vector<Rational>>& t) {
-  for (int p = 0; p < 2; ++p)
-    for (std::size_t a = 0; a < s[p].size(); ++a)
-      if (s[p][a] != t[p][a]) return s[p][a] > t[p][a];
-  return false;
-}
-
-// u_0 = x^T A y via a best response row of the support; exact.
-Rational row_value(const Bimatrix<Rational>& g, const std::vector<Rational>& x,
-                   const std::vector<Rational>& y, bool row_player) {
-  Rational u = 0;
-  if (row_player) {
-    int i = 0;
-    while (x[i] == 0) ++i;
-    for (int j = 0; j < g.cols; ++j)
-      if (y[j] != 0) u += g.A(i, j) * y[j];
-  } else {
-    int j = 0;
-    while (y[j] == 0) ++j;
-    for (int i = 0; i < g.rows; ++i)
-      if (x[i] != 0) u += g.B(i, j) * x[i];
-  }
-  return u;
-}
-
 int compare_tol(double a, double b) {
   if (std::abs(a - b) <= 1e-9) return 0;
   return a < b ? -1 : 1;
@@ -270,12 +277,11 @@ std::vector<Equilibrium<Rational>> equilibria_from(const ExactWork<Num>& w, cons
           continue;
         }
       }
-      e.payoffs = {row_value(game, e.strategies[0], e.strategies[1], true),
-                   row_value(game, e.strategies[0], e.strategies[1], false)};
+      e.payoffs = {detail::exact_payoff(game, e.strategies[0], e.strategies[1], true),
+                   detail::exact_payoff(game, e.strategies[0], e.strategies[1], false)};
       out.push_back(std::move(e));
     }
-  std::sort(out.begin(), out.end(),
-            [](const auto& e, const auto& f) { return lex_greater(e.strategies, f.strategies); });
+  detail::sort_extreme_equilibria(out);
   return out;
 }
 
@@ -283,9 +289,22 @@ std::vector<Equilibrium<Rational>> equilibria_from(const ExactWork<Num>& w, cons
 
 template <>
 std::vector<Equilibrium<Rational>> extreme_equilibria(const Bimatrix<Rational>& game) {
+  return extreme_equilibria(game, EnumerationControl{});
+}
+
+std::vector<Equilibrium<Rational>> extreme_equilibria(const Bimatrix<Rational>& game,
+                                                      const EnumerationControl& control) {
+  check_size(game.rows, game.cols);
+  if (use_reverse_search(game.rows, game.cols)) return extreme_equilibria_reverse_search(game, control);
+  return exact_equilibria(game);
+}
+
+std::vector<Equilibrium<Rational>> extreme_equilibria_breadth_first(const Bimatrix<Rational>& game) {
   check_size(game.rows, game.cols);
   return exact_equilibria(game);
 }
+
+bool use_reverse_search(int rows, int cols) { return std::min(rows, cols) >= kReverseSearchFromActions; }
 
 int ExtremeEquilibriaWorkspace::solve(std::span<const double> a, std::span<const double> b, int m, int n) {
   check_size(m, n);

@@ -14,6 +14,7 @@
 #include "nashgrid/equilibrium/lex_dictionary.h"
 #include "nashgrid/equilibrium/mask_map.h"
 #include "nashgrid/equilibrium/normal_form.h"
+#include "nashgrid/equilibrium/reverse_search.h"
 
 namespace nashgrid {
 
@@ -35,6 +36,18 @@ std::vector<Equilibrium<Rational>> extreme_equilibria(const Bimatrix<Rational>& 
 // "cliques"): sets X of row vertices and Y of column vertices, every pair of which is an
 // extreme equilibrium; the convex hulls' product is a set of equilibria. Indices refer to the
 // lists `row_strategies` and `col_strategies`.
+// The exact enumeration above with bounds (memory, a stop callback). Games whose smaller side
+// has at least kReverseSearchFromActions actions are enumerated by reverse search
+// (reverse_search.h: memory bounded by the depth of the search tree, about twice the pivots);
+// smaller ones by the breadth-first search of both polytopes, which stores every basis and is
+// faster where it fits (docs/performance.md has the measurements behind the threshold).
+inline constexpr int kReverseSearchFromActions = 11;
+bool use_reverse_search(int rows, int cols);
+std::vector<Equilibrium<Rational>> extreme_equilibria(const Bimatrix<Rational>& game,
+                                                      const EnumerationControl& control);
+// The breadth-first enumeration whatever the size (a reference for tests and benchmarks).
+std::vector<Equilibrium<Rational>> extreme_equilibria_breadth_first(const Bimatrix<Rational>& game);
+
 template <class T>
 struct NashComponents {
   std::vector<std::vector<T>> row_strategies, col_strategies;
@@ -44,6 +57,13 @@ template <class T>
 NashComponents<T> maximal_nash_subsets(const Bimatrix<T>& game);
 
 namespace detail {
+
+// Sorts exact equilibria into the order extreme_equilibria() promises.
+void sort_extreme_equilibria(std::vector<Equilibrium<Rational>>& eqs);
+// A player's payoff x^T A y (row player) or x^T B y, exact: the value of a best response in the
+// support, which every equilibrium strategy's support is.
+Rational exact_payoff(const Bimatrix<Rational>& game, const std::vector<Rational>& x,
+                      const std::vector<Rational>& y, bool row_player);
 
 // The nonzero vertices of one polytope: tight-label masks and coordinate numerators (scaled
 // by an arbitrary positive factor per vertex; normalize to get a mixed strategy).

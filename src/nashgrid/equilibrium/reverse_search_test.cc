@@ -1,0 +1,164 @@
+// The reverse search against the breadth-first enumeration (an independent search of the same
+// polytopes that stores every basis): the same equilibria, in the same order, on hand-checked,
+// random and deliberately degenerate games; every result verified as an equilibrium.
+#include "nashgrid/equilibrium/reverse_search.h"
+
+#include <gtest/gtest.h>
+
+#include "nashgrid/core/random.h"
+#include "nashgrid/equilibrium/verify.h"
+#include "nashgrid/equilibrium/vertex_enumeration.h"
+
+namespace nashgrid {
+namespace {
+
+Bimatrix<Rational> game(int m, int n, std::vector<int> a, std::vector<int> b) {
+  Bimatrix<Rational> g(m, n);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    g.a[k] = a[k];
+    g.b[k] = b[k];
+  }
+  return g;
+}
+
+std::string str(const std::vector<Equilibrium<Rational>>& eqs) {
+  std::string s;
+  for (const auto& e : eqs) {
+    for (const auto& v : e.strategies) {
+      s += "(";
+      for (const auto& q : v) s += to_string(q) + " ";
+      s += ")";
+    }
+    s += " u=" + to_string(e.payoffs[0]) + "," + to_string(e.payoffs[1]) + "\n";
+  }
+  return s;
+}
+
+std::vector<Equilibrium<Rational>> reference(const Bimatrix<Rational>& g) {
+  return extreme_equilibria_breadth_first(g);
+}
+
+void expect_same(const Bimatrix<Rational>& g, const std::string& what) {
+  const auto ours = extreme_equilibria_reverse_search(g);
+  const auto ref = reference(g);
+  ASSERT_EQ(str(ours), str(ref)) << what;
+  for (const auto& e : ours) {
+    EXPECT_TRUE(is_nash(to_normal_form(g), e.strategies)) << what;
+    EXPECT_EQ(expected_payoffs(g, e.strategies), e.payoffs) << what;
+  }
+}
+
+TEST(ReverseSearch, BattleOfTheSexes) {
+  // A = [[2,0],[0,1]], B = [[1,0],[0,2]]: the two pure profiles and the mixed one where the
+  // row player mixes (2/3, 1/3) (column indifferent: x0 = 2 x1) and the column player
+  // (1/3, 2/3) (row indifferent: 2 y0 = y1); payoffs 2/3 each.
+  const auto g = game(2, 2, {2, 0, 0, 1}, {1, 0, 0, 2});
+  EXPECT_EQ(str(extreme_equilibria_reverse_search(g)),
+            "(1 0 )(1 0 ) u=2,1\n(2/3 1/3 )(1/3 2/3 ) u=2/3,2/3\n(0 1 )(0 1 ) u=1,2\n");
+  expect_same(g, "battle of the sexes");
+}
+
+TEST(ReverseSearch, HandGamesAgree) {
+  expect_same(game(2, 2, {1, -1, -1, 1}, {-1, 1, 1, -1}), "matching pennies");
+  expect_same(game(3, 2, {3, 3, 2, 5, 0, 6}, {3, 2, 2, 6, 3, 1}), "von Stengel 3x2");
+  expect_same(game(2, 3, {3, 2, 0, 3, 5, 6}, {3, 2, 3, 2, 6, 1}), "its transpose");
+  expect_same(game(2, 3, {0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0}), "all zero");
+  expect_same(game(3, 3, {1, 1, 1, 1, 1, 1, 0, 0, 0}, {1, 0, 1, 0, 1, 0, 1, 1, 1}), "ties");
+  expect_same(game(1, 1, {5}, {-2}), "one action each");
+  expect_same(game(1, 4, {1, 2, 2, 0}, {3, 3, 1, 3}), "one row");
+}
+
+Bimatrix<Rational> random_game(Rng& rng, int m, int n, int kind) {
+  Bimatrix<Rational> g(m, n);
+  for (auto* v : {&g.a, &g.b})
+    for (auto& q : *v) {
+      if (kind == 0)
+        q = Rational(static_cast<long>(rng.uniform_int(3)));  // very degenerate
+      else if (kind == 1)
+        q = Rational(static_cast<long>(rng.uniform_int(10)) - 5);  // ties
+      else if (kind == 2)
+        q = Rational(static_cast<long>(rng.uniform_int(100)));
+      else
+        q = rational_from_double(rng.uniform01() * 2 - 1);  // GMP from the start
+      q.canonicalize();
+    }
+  return g;
+}
+
+TEST(ReverseSearch, RandomAndDegenerateGamesAgree) {
+  Rng rng(20261216);
+  const int games = std::getenv("NASHGRID_SANITIZED") ? 150 : 800;
+  int several = 0;
+  for (int t = 0; t < games; ++t) {
+    const int m = 1 + static_cast<int>(rng.uniform_int(7)), n = 1 + static_cast<int>(rng.uniform_int(7));
+    const int kind = t % 4;
+    const auto g = random_game(rng, m, n, kind);
+    expect_same(g, "game " + std::to_string(t) + " kind " + std::to_string(kind));
+    if (extreme_equilibria_reverse_search(g).size() > 1) ++several;
+    if (testing::Test::HasFatalFailure()) return;
+  }
+  EXPECT_GT(several, games / 10);
+}
+
+TEST(ReverseSearch, DegenerateVerticesCountedOnce) {
+  // Integer payoffs 0..2 on 6x6 make many vertices with more tight labels than dimensions;
+  // their partners come from face searches, and each vertex must still count once.
+  Rng rng(7);
+  std::uint64_t faces = 0;
+  for (int t = 0; t < 40; ++t) {
+    const auto g = random_game(rng, 6, 6, 0);
+    expect_same(g, "degenerate game " + std::to_string(t));
+    faces += last_reverse_search_stats().face_searches;
+  }
+  EXPECT_GT(faces, 0u);
+}
+
+TEST(ReverseSearch, StopsWhenTold) {
+  Rng rng(3);
+  const auto g = random_game(rng, 9, 9, 2);
+  EnumerationControl control;
+  std::uint64_t seen = 0;
+  control.keep_going = [&](std::uint64_t bases) {
+    seen = bases;
+    return bases < 512;
+  };
+  EXPECT_THROW(extreme_equilibria_reverse_search(g, control), EnumerationStopped);
+  EXPECT_EQ(seen, 512u);
+}
+
+TEST(ReverseSearch, MemoryLimitIsAClearError) {
+  Rng rng(4);
+  const auto g = random_game(rng, 9, 9, 3);
+  EnumerationControl control;
+  control.max_memory = 1000;  // not even two dictionaries
+  try {
+    extreme_equilibria_reverse_search(g, control);
+    FAIL() << "no error";
+  } catch (const ResourceLimitError& e) {
+    EXPECT_NE(std::string(e.what()).find("memory limit"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ReverseSearch, LargerGamesAgree) {
+  // Above the size where extreme_equilibria() switches to the reverse search.
+  Rng rng(6);
+  for (int t = 0; t < 6; ++t) {
+    const int m = kReverseSearchFromActions + t % 2, n = kReverseSearchFromActions;
+    expect_same(random_game(rng, m, n, t % 4), "large game " + std::to_string(t));
+  }
+}
+
+TEST(ReverseSearch, MemoryStaysSmallOnLargerGames) {
+  // 12x12 random games have thousands of vertices; the search holds one path of dictionaries.
+  Rng rng(5);
+  const auto g = random_game(rng, 12, 12, 2);
+  const auto eqs = extreme_equilibria_reverse_search(g);
+  EXPECT_FALSE(eqs.empty());
+  for (const auto& e : eqs) EXPECT_TRUE(is_nash(to_normal_form(g), e.strategies));
+  const auto s = last_reverse_search_stats();
+  EXPECT_GT(s.bases, 1000u);
+  EXPECT_LT(s.peak_bytes, std::size_t{4} << 20);
+}
+
+}  // namespace
+}  // namespace nashgrid

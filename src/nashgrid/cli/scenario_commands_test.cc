@@ -113,8 +113,92 @@ TEST(ScenarioCommands, SimulateIsSeeded) {
   EXPECT_EQ(e.code, 2);
 }
 
+TEST(ScenarioCommands, ImportedMapsShowAndValidate) {
+  for (const char* f : {"room-movingai", "passage-pogema", "passage-openspiel"}) {
+    CommandResult r = run(std::string("validate scenarios/maps/") + f + ".yaml");
+    EXPECT_EQ(r.code, 0) << f << ": " << r.err;
+    EXPECT_TRUE(contains(r.out, "ok: scenario '" + std::string(f) + "', 2 robots")) << r.out;
+  }
+  CommandResult r = run("show scenarios/maps/room-movingai.yaml");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "x0y0(S1)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "x4y0(G1)")) << r.out;
+  // A bad character in a map file: the map file's line and column, exit 2.
+  auto dir = std::filesystem::temp_directory_path() / ("nashgrid_import_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "bad.map") << "type octile\nheight 2\nwidth 2\nmap\n..\n.x\n";
+  std::ofstream(dir / "bad.yaml") << "topology: {type: square, movingai: bad.map}\nrobots: []\n";
+  r = run("validate " + (dir / "bad.yaml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err,
+            "nashgrid: error: " + (dir / "bad.map").string() +
+                ":6:2: field 'topology.movingai': Moving AI map: unknown character 'x' (expected . G S for "
+                "free cells, T W for obstacles, @ O for out of bounds)\n");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ScenarioCommands, ImportScenWritesAScenarioThatLoads) {
+  auto dir = std::filesystem::temp_directory_path() / ("nashgrid_import_scen_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "sub");
+  const std::string out = (dir / "sub" / "room3.yaml").string();
+  CommandResult r = run("import-scen scenarios/maps/room.scen --robots 3 -o " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string yaml = slurp(out);
+  EXPECT_TRUE(contains(yaml, "robots:\n  - {start: x0y0, goals: x4y0}")) << yaml;
+  EXPECT_TRUE(contains(yaml, "stay_action: true, end: all")) << yaml;
+  // The map is named relative to the written file, so the file loads from anywhere.
+  r = run("validate " + out);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "3 robots")) << r.out;
+  // Stdout, and the map given explicitly.
+  r = run("import-scen scenarios/maps/room.scen -k 2 --map scenarios/maps/room.map");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "movingai: \"scenarios/maps/room.map\"")) << r.out;
+  // More robots than problems: the .scen's last line, exit 2.
+  r = run("import-scen scenarios/maps/room.scen --robots 5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "room.scen:5:1: Moving AI scenario: 5 problems asked for, the file has 4"))
+      << r.err;
+  r = run("import-scen scenarios/maps/room.scen --robots 2 --map nope.map");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_TRUE(contains(r.err, "nope.map: field '--map': no such map file")) << r.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ScenarioCommands, BigBenchmarkMapsAreQuickToShowAndRefusedHonestly) {
+  // 256 x 256 like the MAPF benchmark's city maps: show draws it one character a cell and says
+  // why there is no game; validate and analyze refuse in one line (2 robots on ~60000 cells).
+  auto dir = std::filesystem::temp_directory_path() / ("nashgrid_big_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream m(dir / "big.map");
+    m << "type octile\nheight 256\nwidth 256\nmap\n";
+    for (int y = 0; y < 256; ++y) {
+      std::string row(256, '.');
+      for (int x = (y * 7) % 13; x < 256; x += 13) row[x] = y % 2 ? 'T' : '@';
+      if (y < 2) row = std::string(256, '.');
+      m << row << "\n";
+    }
+  }
+  std::ofstream(dir / "big.yaml") << "topology: {type: square, movingai: big.map}\n"
+                                     "robots: [{start: x0y0, goals: x255y1}, {start: x255y0, goals: x0y1}]\n";
+  const std::string file = (dir / "big.yaml").string();
+  CommandResult r = run("show " + file);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "one character a cell")) << r.out.substr(0, 400);
+  EXPECT_TRUE(contains(r.out, "  a" + std::string(254, '.') + "b\n")) << r.out.substr(0, 400);
+  EXPECT_TRUE(contains(r.out, "Game: not compiled:")) << r.out.substr(r.out.size() - 400);
+  for (const char* cmd : {"validate ", "analyze "}) {
+    r = run(cmd + file);
+    EXPECT_EQ(r.code, 2) << cmd;
+    EXPECT_TRUE(contains(r.err, "joint positions, more than fit")) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(ScenarioCommands, EverySubcommandHasHelp) {
-  for (const char* sub : {"scenarios", "show", "validate", "simulate"}) {
+  for (const char* sub : {"scenarios", "show", "validate", "simulate", "import-scen"}) {
     CommandResult r = run(std::string(sub) + " --help");
     EXPECT_EQ(r.code, 0) << sub << ": " << r.err;
     EXPECT_TRUE(contains(r.out, "Usage")) << r.out;

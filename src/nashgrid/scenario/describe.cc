@@ -31,20 +31,21 @@ std::string cell_text(const Scenario& s, int c) {
 std::vector<std::string> plane(const Scenario& s, const std::vector<int>& cells, int col_of(const Cell&),
                                int row_of(const Cell&), std::size_t width) {
   int c0 = 1 << 30, c1 = -(1 << 30), r0 = 1 << 30, r1 = -(1 << 30);
+  std::map<std::pair<int, int>, int> at;  // (row, column) -> cell
   for (int c : cells) {
     const Cell& cell = s.topology.cell(c);
     c0 = std::min(c0, col_of(cell));
     c1 = std::max(c1, col_of(cell));
     r0 = std::min(r0, row_of(cell));
     r1 = std::max(r1, row_of(cell));
+    at[{row_of(cell), col_of(cell)}] = c;
   }
   std::vector<std::string> lines;
   for (int r = r0; r <= r1; ++r) {
     std::string line;
     for (int col = c0; col <= c1; ++col) {
-      std::string tok;
-      for (int c : cells)
-        if (col_of(s.topology.cell(c)) == col && row_of(s.topology.cell(c)) == r) tok = cell_text(s, c);
+      auto it = at.find({r, col});
+      std::string tok = it == at.end() ? "" : cell_text(s, it->second);
       tok.resize(width, ' ');
       line += tok + " ";
     }
@@ -52,6 +53,46 @@ std::vector<std::string> plane(const Scenario& s, const std::vector<int>& cells,
     lines.push_back(line);
   }
   return lines;
+}
+
+// Square maps too wide to draw with their labels: one character a position.
+constexpr std::size_t kMaxDrawingWidth = 160;
+
+bool compact_drawing(const Scenario& s) {
+  if (s.topology.kind() != TopologyKind::kSquare) return false;
+  std::size_t width = 1;
+  int c0 = 1 << 30, c1 = -(1 << 30);
+  for (int c = 0; c < s.topology.num_cells(); ++c) {
+    width = std::max(width, cell_text(s, c).size());
+    c0 = std::min(c0, s.topology.cell(c).coord[0]);
+    c1 = std::max(c1, s.topology.cell(c).coord[0]);
+  }
+  return static_cast<std::size_t>(c1 - c0 + 1) * (width + 1) > kMaxDrawingWidth;
+}
+
+std::string compact_map(const Scenario& s) {
+  const Topology& t = s.topology;
+  int c0 = 1 << 30, c1 = -(1 << 30), r0 = 1 << 30, r1 = -(1 << 30);
+  for (const auto& cell : t.cells()) {
+    c0 = std::min(c0, cell.coord[0]);
+    c1 = std::max(c1, cell.coord[0]);
+    r0 = std::min(r0, cell.coord[1]);
+    r1 = std::max(r1, cell.coord[1]);
+  }
+  const auto w = static_cast<std::size_t>(c1 - c0 + 1);
+  std::vector<std::string> rows(static_cast<std::size_t>(r1 - r0 + 1), std::string(w, '@'));
+  auto put = [&](int c, char ch) {
+    char& at = rows[t.cell(c).coord[1] - r0][t.cell(c).coord[0] - c0];
+    at = (at == '.' || at == '#' || at == '@') ? ch : '+';
+  };
+  for (int c = 0; c < t.num_cells(); ++c) put(c, t.cell(c).blocked ? '#' : '.');
+  for (int i = 0; i < s.num_robots(); ++i) {
+    put(s.robots[i].start, static_cast<char>('a' + i));
+    for (int g : s.robots[i].goals) put(g, static_cast<char>('A' + i));
+  }
+  std::string out;
+  for (const auto& r : rows) out += "  " + r + "\n";
+  return out;
 }
 
 std::string rational_text(const Rational& q) {
@@ -66,7 +107,15 @@ std::string rational_text(const Rational& q) {
 
 }  // namespace
 
+std::string map_legend(const Scenario& s) {
+  if (compact_drawing(s))
+    return "one character a cell: . free, # obstacle, @ no cell, a = robot 1's start, A = its goal, + "
+           "several";
+  return "S1 = robot 1's start, G1 = its goal, # = obstacle";
+}
+
 std::string draw_map(const Scenario& s) {
+  if (compact_drawing(s)) return compact_map(s);
   const Topology& t = s.topology;
   std::size_t width = 1;
   for (int c = 0; c < t.num_cells(); ++c) width = std::max(width, cell_text(s, c).size());

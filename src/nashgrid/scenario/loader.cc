@@ -10,6 +10,8 @@
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/scenario/builtin.h"
 #include "nashgrid/scenario/expression.h"
+#include "nashgrid/scenario/letter_grid.h"
+#include "nashgrid/scenario/movingai.h"
 
 namespace nashgrid {
 
@@ -56,6 +58,9 @@ class Loader {
 
   void read_parameters(const YAML::Node& n);
   void read_topology(const YAML::Node& n);
+  ImportedGrid import_grid(const YAML::Node& n, const std::string& key) const;
+  std::string foreign_text(const YAML::Node& n, const std::string& field, TextOrigin& origin) const;
+  void read_scen_robots(const YAML::Node& n);
   std::vector<std::vector<std::string>> read_grid(const YAML::Node& n, const std::string& field) const;
   void read_rules(const YAML::Node& n);
   Rewards read_rewards(const YAML::Node& n, const std::string& field, Rewards base) const;
@@ -65,7 +70,14 @@ class Loader {
   void validate(const YAML::Node& root);
 
   std::string source_;
+  std::string_view text_;  // the YAML, for where inline foreign maps start
   const ParamOverrides& overrides_;
+  // Imported maps: the grid's size, and robots placed by letters in the map.
+  int grid_width_ = 0, grid_height_ = 0;
+  std::vector<ImportedGrid::Placement> placed_robots_;
+  // Where each robot's start and goals were given (YAML, a .scen line or a map letter).
+  std::vector<SourceLocation> start_at_;
+  std::vector<std::vector<SourceLocation>> goals_at_;
   std::map<std::string, Rational> names_;
   Rewards base_rewards_;
   Scenario sc_;
@@ -166,7 +178,9 @@ std::vector<std::vector<std::string>> Loader::read_grid(const YAML::Node& n, con
 }
 
 void Loader::read_topology(const YAML::Node& n) {
-  check_keys(n, "topology", {"type", "map", "floors", "diagonals", "obstacles", "moves", "cells"});
+  check_keys(n, "topology",
+             {"type", "map", "movingai", "openspiel", "pogema", "floors", "diagonals", "obstacles", "moves",
+              "cells"});
   if (!n["type"]) fail(n, "topology.type", "missing key 'type' (square, hex, voxel or graph)");
   std::string type = scalar(n["type"], "topology.type");
   if (type != "square" && type != "hex" && type != "voxel" && type != "graph")
@@ -178,6 +192,7 @@ void Loader::read_topology(const YAML::Node& n) {
            "key '" + std::string(key) + "' does not apply to a " + type + " topology");
   };
   only_for("map", {"square", "hex"});
+  for (const char* key : {"movingai", "openspiel", "pogema"}) only_for(key, {"square"});
   only_for("floors", {"voxel"});
   only_for("diagonals", {"square"});
   only_for("moves", {"graph"});
@@ -203,7 +218,37 @@ void Loader::read_topology(const YAML::Node& n) {
   };
 
   std::vector<Cell> cells;
-  if (type == "square" || type == "hex") {
+  std::string imported;  // the key of a map in another tool's format
+  for (const char* key : {"map", "movingai", "openspiel", "pogema"}) {
+    if (!n[key]) continue;
+    if (!imported.empty())
+      fail(n[key], std::string("topology.") + key,
+           "give one of map, movingai, openspiel and pogema, not both '" + imported + "' and '" + key + "'");
+    imported = key;
+  }
+  if (type == "square" && !imported.empty() && imported != "map") {
+    ImportedGrid g = import_grid(n[imported], imported);
+    grid_width_ = g.width;
+    grid_height_ = g.height;
+    placed_robots_ = g.robots;
+    int free = 0;
+    for (const auto& c : g.cells) free += c.blocked ? 0 : 1;
+    if (free == 0) fail(n[imported], "topology." + imported, "the map has no free cell");
+    if (static_cast<int>(g.cells.size()) > kMaxCells)
+      fail(n[imported], "topology." + imported,
+           "the map has " + std::to_string(g.cells.size()) + " cells, more than the " +
+               std::to_string(kMaxCells) + " a scenario may have");
+    bool diagonals = n["diagonals"] ? boolean(n["diagonals"], "topology.diagonals") : false;
+    sc_.topology = Topology::square(std::move(g.cells), diagonals);
+    // Benchmark maps have free cells walled in on every side: no move leads in or out, so no
+    // robot can ever be there; they become obstacles rather than states without an action.
+    for (int c = 0; c < sc_.topology.num_cells(); ++c) {
+      bool isolated = !sc_.topology.cell(c).blocked;
+      for (int m = 0; m < sc_.topology.num_moves() && isolated; ++m)
+        isolated = sc_.topology.neighbour(c, m) == Topology::kNone;
+      if (isolated) sc_.topology.set_blocked(c, true);
+    }
+  } else if (type == "square" || type == "hex") {
     if (!n["map"]) fail(n, "topology.map", "missing key 'map' (the map drawn as rows of cell labels)");
     auto rows = read_grid(n["map"], "topology.map");
     int parity = -1;  // hex: the parity of row + column that every hexagon of this map shares
@@ -303,6 +348,89 @@ void Loader::read_topology(const YAML::Node& n) {
   }
 }
 
+// A map in another tool's format: inline (a value of several lines, e.g. a YAML block `|`)
+// or the path of a file, relative to the scenario file's folder.
+std::string Loader::foreign_text(const YAML::Node& n, const std::string& field, TextOrigin& origin) const {
+  std::string value = scalar(n, field);
+  if (value.find('\n') != std::string::npos) {
+    SourceLocation w = at(n, field);
+    origin = {source_, w.line, w.column, field, false};
+    // A literal block keeps its lines: they start on the next line, each indented alike.
+    std::size_t line_start = 0;
+    for (int l = 1; l < w.line && line_start != std::string_view::npos; ++l) {
+      line_start = text_.find('\n', line_start);
+      if (line_start != std::string_view::npos) ++line_start;
+    }
+    if (line_start != std::string_view::npos && w.column > 0 && line_start + w.column - 1 < text_.size() &&
+        text_[line_start + w.column - 1] == '|') {
+      std::size_t next = text_.find('\n', line_start);
+      if (next != std::string_view::npos) {
+        std::size_t indent = text_.find_first_not_of(' ', next + 1);
+        if (indent != std::string_view::npos)
+          origin = {source_, w.line + 1, static_cast<int>(indent - next), field, true};
+      }
+    }
+    return value;
+  }
+  if (value.empty()) fail(n, field, "expected a map file's path or the map itself (several lines)");
+  if (source_.rfind("<builtin:", 0) == 0)
+    fail(n, field, "a built-in scenario cannot refer to files; give the map inline");
+  std::filesystem::path path(value);
+  if (path.is_relative()) path = std::filesystem::path(source_).parent_path() / path;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) fail(n, field, "no such map file: " + path.string());
+  origin = {path.string(), 1, 1, field, true};
+  try {
+    return read_file(path);
+  } catch (const Error& e) {
+    fail(n, field, e.what());
+  }
+}
+
+ImportedGrid Loader::import_grid(const YAML::Node& n, const std::string& key) const {
+  const std::string field = "topology." + key;
+  TextOrigin origin;
+  std::string text = foreign_text(n, field, origin);
+  if (key == "movingai") return read_movingai_map(text, origin);
+  return read_letter_grid(text, key == "pogema" ? LetterGridFormat::kPogema : LetterGridFormat::kOpenSpiel,
+                          origin);
+}
+
+// robots: {movingai_scen: FILE, count: K}: one robot per problem, the first K of the file.
+void Loader::read_scen_robots(const YAML::Node& n) {
+  check_keys(n, "robots", {"movingai_scen", "count"});
+  if (!n["movingai_scen"])
+    fail(n, "robots.movingai_scen", "missing key 'movingai_scen' (a Moving AI .scen file)");
+  if (!n["count"]) fail(n, "robots.count", "missing key 'count' (how many of the file's problems to take)");
+  Rational k = number(n["count"], "robots.count");
+  if (k.get_den() != 1 || k < 1 || k > kMaxRobots)
+    fail(n["count"], "robots.count",
+         "expected a whole number of robots from 1 to " + std::to_string(kMaxRobots));
+  if (sc_.topology.kind() != TopologyKind::kSquare)
+    fail(n["movingai_scen"], "robots.movingai_scen", "a .scen file places robots on a square map");
+  int width = grid_width_, height = grid_height_;
+  if (width == 0)  // a drawn map: its columns and rows
+    for (const auto& c : sc_.topology.cells()) {
+      width = std::max(width, c.coord[0] + 1);
+      height = std::max(height, c.coord[1] + 1);
+    }
+  TextOrigin origin;
+  std::string text = foreign_text(n["movingai_scen"], "robots.movingai_scen", origin);
+  auto problems = read_movingai_scen(text, origin, static_cast<int>(k.get_num().get_si()));
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    auto [start, goal] = place_scen_problem(problems[i], sc_.topology, width, height);
+    Robot r;
+    r.name = "robot " + std::to_string(i + 1);
+    r.start = start;
+    r.goals = {goal};
+    r.rewards = base_rewards_;
+    r.where = problems[i].start_where;
+    sc_.robots.push_back(r);
+    start_at_.push_back(problems[i].start_where);
+    goals_at_.push_back({problems[i].goal_where});
+  }
+}
+
 void Loader::read_rules(const YAML::Node& n) {
   check_keys(n, "rules", {"blocked_moves", "stay_action", "collide_in_goals", "swap", "end"});
   Rules& r = sc_.rules;
@@ -347,6 +475,9 @@ Rewards Loader::read_rewards(const YAML::Node& n, const std::string& field, Rewa
 }
 
 void Loader::read_robots(const YAML::Node& n) {
+  if (!placed_robots_.empty())
+    fail(n, "robots", "the map places the robots (its letters); leave out 'robots', or the letters");
+  if (n.IsMap()) return read_scen_robots(n);
   if (!n.IsSequence() || n.size() == 0) fail(n, "robots", "expected a list of robots (at least one)");
   if (static_cast<int>(n.size()) > kMaxRobots)
     fail(n, "robots", "at most " + std::to_string(kMaxRobots) + " robots are supported");
@@ -362,7 +493,10 @@ void Loader::read_robots(const YAML::Node& n) {
     if (sc_.topology.cell(r.start).blocked)
       fail(rn["start"], field + ".start", "the robot starts on an obstacle");
     if (!rn["goals"]) fail(rn, field + ".goals", "missing key 'goals'");
+    start_at_.push_back(at(rn["start"], field + ".start"));
+    goals_at_.emplace_back();
     for (const auto& g : list_or_one(rn["goals"], field + ".goals")) {
+      goals_at_.back().push_back(at(g, field + ".goals"));
       int c = cell_ref(g, field + ".goals");
       if (std::find(r.goals.begin(), r.goals.end(), c) != r.goals.end())
         fail(g, field + ".goals", "goal listed twice");
@@ -495,22 +629,18 @@ void Loader::read_overrides(const YAML::Node& n) {
 void Loader::validate(const YAML::Node& root) {
   const auto& topo = sc_.topology;
   const int robots = sc_.num_robots();
-  const YAML::Node& rn = root["robots"];
   for (int i = 0; i < robots; ++i) {
     const Robot& r = sc_.robots[i];
-    std::string field = "robots[" + std::to_string(i) + "]";
     for (int j = 0; j < i; ++j)
       if (sc_.robots[j].start == r.start && !sc_.shared_cell(r.start))
-        fail(rn[i]["start"], field + ".start", r.name + " starts in the same cell as " + sc_.robots[j].name);
-    if (sc_.is_goal_of(i, r.start))
-      fail(rn[i]["start"], field + ".start", r.name + " starts on its own goal");
+        throw InputError(start_at_[i], r.name + " starts in the same cell as " + sc_.robots[j].name);
+    if (sc_.is_goal_of(i, r.start)) throw InputError(start_at_[i], r.name + " starts on its own goal");
     auto reach = topo.reachable_from(r.start);
-    auto goals = list_or_one(rn[i]["goals"], field + ".goals");
     for (std::size_t g = 0; g < r.goals.size(); ++g)
       if (!reach[r.goals[g]])
-        fail(goals[g], field + ".goals",
-             "goal " + topo.cell(r.goals[g]).label + " cannot be reached from the start " +
-                 topo.cell(r.start).label);
+        throw InputError(goals_at_[i][g], "goal " + topo.cell(r.goals[g]).label +
+                                              " cannot be reached from the start " +
+                                              topo.cell(r.start).label);
   }
   for (int c = 0; c < topo.num_cells(); ++c)
     if (!topo.cell(c).blocked && sc_.legal_actions(c).empty())
@@ -520,6 +650,7 @@ void Loader::validate(const YAML::Node& root) {
 }
 
 Scenario Loader::load(std::string_view text) {
+  text_ = text;
   YAML::Node root;
   try {
     root = YAML::Load(std::string(text));
@@ -558,8 +689,26 @@ Scenario Loader::load(std::string_view text) {
   read_topology(root["topology"]);
   if (root["rules"]) read_rules(root["rules"]);
   if (root["rewards"]) base_rewards_ = read_rewards(root["rewards"], "rewards", Rewards{});
-  if (!root["robots"]) fail(root, "robots", "missing key 'robots'");
-  read_robots(root["robots"]);
+  if (root["robots"]) {
+    read_robots(root["robots"]);
+  } else if (!placed_robots_.empty()) {
+    if (static_cast<int>(placed_robots_.size()) > kMaxRobots)
+      throw InputError(placed_robots_[kMaxRobots].start_where,
+                       "at most " + std::to_string(kMaxRobots) + " robots are supported");
+    for (const auto& p : placed_robots_) {
+      Robot r;
+      r.name = "robot " + std::to_string(sc_.robots.size() + 1);
+      r.start = p.start;
+      r.goals = {p.goal};
+      r.rewards = base_rewards_;
+      r.where = p.start_where;
+      sc_.robots.push_back(r);
+      start_at_.push_back(p.start_where);
+      goals_at_.push_back({p.goal_where});
+    }
+  } else {
+    fail(root, "robots", "missing key 'robots'");
+  }
   if (root["discount"]) sc_.discount = number(root["discount"], "discount");
   if (auto o = overrides_.find("discount"); o != overrides_.end()) sc_.discount = o->second;
   if (sc_.discount < 0 || sc_.discount >= 1)

@@ -7,6 +7,8 @@ scripts/deps.sh
 # Chromium is only for the browser check of the report; without it that test is skipped.
 scripts/deps.sh chromium || echo "nashgrid: chromium could not be installed; the browser test will be skipped" >&2
 jobs="$(nproc)"
+echo "== format check (clang-format with the repository's .clang-format)"
+scripts/check_format.sh
 echo "== release build and tests"
 scripts/build.sh build -DNASHGRID_TESTS=ON -DNASHGRID_BENCH=ON
 ctest --test-dir build -j "$jobs" --output-on-failure --timeout 600

@@ -8,7 +8,9 @@
 
 #include "nashgrid/cli/command.h"
 #include "nashgrid/cli/scenario_args.h"
+#include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/random.h"
+#include "nashgrid/experiment/episode_log.h"
 #include "nashgrid/game/environment.h"
 
 namespace nashgrid::cli {
@@ -19,6 +21,8 @@ struct SimulateArgs {
   std::int64_t episodes = 1000;
   std::uint64_t seed = 1;
   std::int64_t max_steps = 10000;
+  std::int64_t record = 0;
+  std::string record_file = "episodes.jsonl";
 };
 
 // Histogram buckets: 1, 2, ..., 10, then 11-20, 21-50, 51-100, 101-200, 201-500, ...
@@ -41,6 +45,11 @@ const bool registered = register_command(40, [](CLI::App& app) {
   cmd->add_option("--seed", a->seed, "random seed; the same seed gives the same episodes (default 1)");
   cmd->add_option("--max-steps", a->max_steps, "cut an episode after this many steps (default 10000)")
       ->check(CLI::Range(1, 1000000000));
+  cmd->add_option("--record-episodes", a->record,
+                  "write the first N episodes, step by step, as JSON Lines (for nashgrid view --episodes)")
+      ->check(CLI::Range(0, 100000000));
+  cmd->add_option("--record-file", a->record_file, "where --record-episodes writes (atomically)")
+      ->capture_default_str();
   cmd->callback([a] {
     StochasticGame g = compile_from_args(a->scenario);
     Environment env(g, a->max_steps);
@@ -48,17 +57,21 @@ const bool registered = register_command(40, [](CLI::App& app) {
     std::vector<std::int64_t> lengths;
     std::vector<double> returns(n, 0.0);
     std::int64_t truncated = 0;
+    EpisodeLog log(g, a->record, EpisodeLog::Keep::kFirst, fmt::format("simulate seed {}", a->seed));
     for (std::int64_t e = 0; e < a->episodes; ++e) {
       StateId s = env.reset(Rng::derive_seed(a->seed, static_cast<std::uint64_t>(e)));
       for (;;) {
         std::vector<int> local(n);
         for (int p = 0; p < n; ++p)
           local[p] = static_cast<int>(env.rng().uniform_int(static_cast<std::uint64_t>(g.num_actions(s, p))));
-        StepResult r = env.step(g.joint_index(s, local));
+        const int joint = g.joint_index(s, local);
+        StepResult r = env.step(joint);
+        if (e < a->record) log.step(s, joint, r.outcome);
         for (int p = 0; p < n; ++p) returns[p] += r.rewards[p];
         s = r.next;
         if (r.terminated || r.truncated) {
           truncated += r.truncated ? 1 : 0;
+          if (e < a->record) log.end_episode(r.truncated);
           break;
         }
       }
@@ -98,6 +111,10 @@ const bool registered = register_command(40, [](CLI::App& app) {
           b.first == b.second ? std::to_string(b.first) : fmt::format("{}-{}", b.first, b.second);
       out += fmt::format("  {:>11} {:>9} {:6.2f}% {}\n", range, count, 100 * share,
                          std::string(static_cast<std::size_t>(std::lround(share * 50)), '#'));
+    }
+    if (a->record > 0) {
+      write_file_atomically(a->record_file, log.jsonl(a->scenario.scenario));
+      out += fmt::format("{} episodes recorded in {}\n", log.recorded(), a->record_file);
     }
     emit(out);
   });

@@ -9,6 +9,7 @@
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
 #include "nashgrid/experiment/batch.h"
+#include "nashgrid/experiment/episode_log.h"
 #include "nashgrid/experiment/progress.h"
 #include "nashgrid/experiment/result_files.h"
 
@@ -20,6 +21,8 @@ struct TrainArgs {
   LearningArgs learning;
   double exploit_prob = 0.5;
   std::string out, resume, checkpoint_every;
+  std::int64_t record = 0;
+  std::string record_file;
 };
 
 constexpr const char* kCheckpointFile = "checkpoint.ckpt";
@@ -43,6 +46,14 @@ void run_train(const TrainArgs& a) {
               << "); sup-norm and equilibrium match left out\n";
   }
   TrainingRun run(game, config, exact.get());
+  // Episodes of a resumed run are recorded from the resume on (they are not in checkpoints).
+  EpisodeLog log(game, a.record, EpisodeLog::Keep::kLast,
+                 "train " + a.learning.algo + " seed " + std::to_string(a.learning.seed));
+  if (a.record > 0)
+    run.observe_steps([&log](StateId s, int joint, int outcome, bool over, bool truncated) {
+      log.step(s, joint, outcome);
+      if (over) log.end_episode(truncated);
+    });
   if (!a.resume.empty()) {
     std::filesystem::path ck = std::filesystem::path(a.resume) / kCheckpointFile;
     if (!std::filesystem::exists(ck))
@@ -70,6 +81,14 @@ void run_train(const TrainArgs& a) {
     std::error_code ec;
     std::filesystem::remove(out / kCheckpointFile, ec);  // the run is complete
   }
+  if (a.record > 0) {
+    std::filesystem::path file =
+        !a.record_file.empty()
+            ? std::filesystem::path(a.record_file)
+            : (out.empty() ? std::filesystem::path("episodes.jsonl") : out / "episodes.jsonl");
+    write_file_atomically(file, log.jsonl(a.scenario.scenario));
+    std::cerr << "nashgrid: " << log.recorded() << " episodes recorded in " << file.string() << "\n";
+  }
   std::cout << training_summary_line(game, result);
 }
 
@@ -85,6 +104,12 @@ const bool registered = register_command(60, [](CLI::App& app) {
                   "save the full run state to DIR/checkpoint.ckpt every N steps (needs --out)");
   cmd->add_option("--resume", args->resume,
                   "continue the interrupted run whose checkpoint is in DIR (give the same options)");
+  cmd->add_option("--record-episodes", args->record,
+                  "write the last N finished episodes, step by step, as JSON Lines (for nashgrid view)")
+      ->check(CLI::Range(0, 100000000));
+  cmd->add_option(
+      "--record-file", args->record_file,
+      "where --record-episodes writes (default DIR/episodes.jsonl with --out, else episodes.jsonl)");
   cmd->callback([args] { run_train(*args); });
 });
 

@@ -139,7 +139,10 @@ void TrainingRun::play_step() {
   ++episode_steps_;
   state_ = t.next;
   const bool ended = game_->is_terminal(state_);
-  if (ended || (config_.max_episode_steps > 0 && episode_steps_ >= config_.max_episode_steps)) {
+  const bool over = ended || (config_.max_episode_steps > 0 && episode_steps_ >= config_.max_episode_steps);
+  if (observer_)
+    observer_(s, joint, static_cast<int>(&t - game_->transitions(s, joint).data()), over, !ended);
+  if (over) {
     episodes_.push_back({episodes_done_, episode_steps_, !ended});
     episode_returns_.insert(episode_returns_.end(), returns_.begin(), returns_.end());
     episode_discounted_.insert(episode_discounted_.end(), discounted_.begin(), discounted_.end());

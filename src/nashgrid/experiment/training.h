@@ -144,6 +144,13 @@ class TrainingRun {
 
   const Learner& learner() const { return *learner_; }
 
+  // Told of every step played: the state, the joint action, which outcome of it happened
+  // (index into game.transitions(s, joint)), and whether the episode ended with it (and if
+  // so, whether it was cut). For recording episodes; not part of checkpoints.
+  using StepObserver =
+      std::function<void(StateId s, int joint, int outcome, bool episode_over, bool truncated)>;
+  void observe_steps(StepObserver observer) { observer_ = std::move(observer); }
+
  private:
   void play_step();
   CheckpointRecord measure();
@@ -161,6 +168,7 @@ class TrainingRun {
   std::vector<EpisodeRecord> episodes_;
   std::vector<double> episode_returns_, episode_discounted_;
   std::vector<CheckpointRecord> checkpoints_;
+  StepObserver observer_;
 };
 
 // Runs a whole training; `progress` (may be empty) is told the steps done now and then.

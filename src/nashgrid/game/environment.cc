@@ -36,13 +36,14 @@ StepResult Environment::step(int joint) {
     throw ModelError("step(): joint action " + std::to_string(joint) + " is not legal in state " +
                      game_->state_label(state_));
   const Transition& t = sample_transition(*game_, state_, joint, rng_);
+  const int outcome = static_cast<int>(&t - game_->transitions(state_, joint).data());
   const OutcomeKind& k = game_->outcome_kind(t.kind);
   for (int p = 0; p < game_->num_players(); ++p) rewards_[p] = k.reward[p];
   state_ = t.next;
   ++steps_;
   bool terminated = game_->is_terminal(state_);
   bool truncated = !terminated && max_steps_ > 0 && steps_ >= max_steps_;
-  return {state_, rewards_, terminated, truncated};
+  return {state_, rewards_, terminated, truncated, outcome};
 }
 
 }  // namespace nashgrid

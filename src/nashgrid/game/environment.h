@@ -17,6 +17,7 @@ struct StepResult {
   std::span<const double> rewards;  // valid until the next step()
   bool terminated;                  // entered a terminal state
   bool truncated;                   // hit the step limit
+  int outcome = 0;                  // which of transitions(state, joint) happened
 };
 
 class Environment {

@@ -87,7 +87,17 @@ nashgrid_layer(analysis DEPS nashgrid_game nashgrid_equilibrium)
 nashgrid_layer(learning DEPS nashgrid_game nashgrid_equilibrium)
 nashgrid_layer(experiment DEPS nashgrid_learning nashgrid_analysis Threads::Threads
                PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
-nashgrid_layer(report DEPS nashgrid_experiment nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
+# The viewer (nashgrid view): pages that play paths and episodes; its script travels inside it.
+nashgrid_layer(viewer DEPS nashgrid_experiment nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_script_data.cc
+  COMMAND ${CMAKE_COMMAND} -DFILE=${NASHGRID_SRC}/viewer/viewer.js
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_script_data.cc -DSYMBOL=kViewerScript
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_file.cmake
+  DEPENDS ${NASHGRID_SRC}/viewer/viewer.js ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_file.cmake
+          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_common.cmake
+  COMMENT "Embedding the viewer's script" VERBATIM)
+target_sources(nashgrid_viewer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/viewer_script_data.cc)
+nashgrid_layer(report DEPS nashgrid_experiment nashgrid_viewer nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
 # The paper's published numbers travel inside the report library (compared, never expected).
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_published_data.cc
   COMMAND ${CMAKE_COMMAND} -DFILE=${CMAKE_CURRENT_SOURCE_DIR}/data/paper_published.json
@@ -131,7 +141,7 @@ if(NASHGRID_TESTS)
   find_package(rapidcheck REQUIRED)
   include(GoogleTest)
   set(NASHGRID_RAPIDCHECK_SEED 20261215 CACHE STRING "rapidcheck seed of the property tests under CTest")
-  foreach(layer core equilibrium topology scenario game analysis learning experiment report cli)
+  foreach(layer core equilibrium topology scenario game analysis learning experiment viewer report cli)
     file(GLOB tsrcs CONFIGURE_DEPENDS ${NASHGRID_SRC}/${layer}/*_test.cc)
     if(tsrcs)
       add_executable(${layer}_test ${tsrcs})
@@ -165,6 +175,12 @@ if(NASHGRID_TESTS AND NOT NASHGRID_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/quick_reproduction.sh
                    $<TARGET_FILE:nashgrid> ${CMAKE_CURRENT_BINARY_DIR}/reproduction-quick)
   set_tests_properties(reproduce_quick_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  # The viewer pages in headless Chromium: paths and episodes stepped through and checked
+  # against analyze and the episode files, screenshots, the 32x32 page's opening time.
+  add_test(NAME viewer_in_browser
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/check_viewer.sh
+                   $<TARGET_FILE:nashgrid> ${CMAKE_CURRENT_BINARY_DIR}/viewer-check)
+  set_tests_properties(viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
   add_test(NAME install_and_find_package
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cmake_consumer/check_install.sh ${CMAKE_CURRENT_BINARY_DIR})
 endif()

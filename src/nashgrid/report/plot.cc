@@ -147,39 +147,53 @@ std::string gnuplot_script(const PlotFigure& f, const std::string& png_path, con
   return script;
 }
 
+namespace {
+
+// A private temporary folder for one gnuplot run, removed afterwards.
+struct GnuplotFolder {
+  std::filesystem::path dir;
+  GnuplotFolder() {
+    std::string tmpl = (std::filesystem::temp_directory_path() / "nashgrid-plot-XXXXXX").string();
+    std::vector<char> buf(tmpl.begin(), tmpl.end());
+    buf.push_back(0);
+    if (!mkdtemp(buf.data())) throw IoError("cannot create a temporary folder for gnuplot");
+    dir = buf.data();
+  }
+  ~GnuplotFolder() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+  // Runs figure.gp there; an empty string when every expected output exists, else why not.
+  std::string run(const std::vector<std::string>& outputs, const std::string& what) const {
+    int status = run_process({"gnuplot", "figure.gp"}, dir, dir / "gnuplot.log");
+    bool ok = status == 0;
+    for (const auto& o : outputs) ok = ok && std::filesystem::exists(dir / o);
+    if (ok) return "";
+    std::string log;
+    try {
+      log = read_file(dir / "gnuplot.log");
+    } catch (const IoError&) {
+    }
+    return "gnuplot failed (status " + std::to_string(status) + ") on " + what + ": " + log;
+  }
+};
+
+}  // namespace
+
 PlotOutcome render_plot(const PlotFigure& figure, const std::filesystem::path& stem) {
   PlotOutcome out;
   if (!gnuplot_available()) {
     out.message = "gnuplot not found on PATH: figure " + stem.string() + " not drawn (its CSV is written)";
     return out;
   }
-  std::string tmpl = (std::filesystem::temp_directory_path() / "nashgrid-plot-XXXXXX").string();
-  std::vector<char> buf(tmpl.begin(), tmpl.end());
-  buf.push_back(0);
-  if (!mkdtemp(buf.data())) throw IoError("cannot create a temporary folder for gnuplot");
-  std::filesystem::path dir(buf.data());
-  struct Cleanup {
-    std::filesystem::path d;
-    ~Cleanup() {
-      std::error_code ec;
-      std::filesystem::remove_all(d, ec);
-    }
-  } cleanup{dir};
+  GnuplotFolder folder;
+  const auto& dir = folder.dir;
   for (std::size_t i = 0; i < figure.series.size(); ++i)
     write_file_atomically(dir / ("series" + std::to_string(i) + ".dat"), series_data(figure.series[i]));
   write_file_atomically(dir / "figure.gp", gnuplot_script(figure, "figure.png", "figure.svg"));
   // gnuplot resolves the data and output names relative to its working directory.
-  int status = run_process({"gnuplot", "figure.gp"}, dir, dir / "gnuplot.log");
-  if (status != 0 || !std::filesystem::exists(dir / "figure.png") ||
-      !std::filesystem::exists(dir / "figure.svg")) {
-    std::string log;
-    try {
-      log = read_file(dir / "gnuplot.log");
-    } catch (const IoError&) {
-    }
-    out.message = "gnuplot failed (status " + std::to_string(status) + ") on " + stem.string() + ": " + log;
-    return out;
-  }
+  out.message = folder.run({"figure.png", "figure.svg"}, stem.string());
+  if (!out.message.empty()) return out;
   std::filesystem::path png = stem, svg = stem;
   png += ".png";
   svg += ".svg";
@@ -187,6 +201,22 @@ PlotOutcome render_plot(const PlotFigure& figure, const std::filesystem::path& s
   write_file_atomically(svg, read_file(dir / "figure.svg"));
   out.rendered = true;
   out.files = {png, svg};
+  return out;
+}
+
+PlotOutcome render_gnuplot_png(const std::string& script, const std::filesystem::path& png) {
+  PlotOutcome out;
+  if (!gnuplot_available()) {
+    out.message = "gnuplot not found on PATH: " + png.string() + " not drawn";
+    return out;
+  }
+  GnuplotFolder folder;
+  write_file_atomically(folder.dir / "figure.gp", script);
+  out.message = folder.run({"figure.png"}, png.string());
+  if (!out.message.empty()) return out;
+  write_file_atomically(png, read_file(folder.dir / "figure.png"));
+  out.rendered = true;
+  out.files = {png};
   return out;
 }
 

@@ -47,6 +47,10 @@ bool gnuplot_available();
 // gnuplot: the outcome carries the message. Throws IoError when the outputs cannot be written.
 PlotOutcome render_plot(const PlotFigure& figure, const std::filesystem::path& stem);
 
+// Runs a gnuplot script that writes "figure.png" in its working directory (a private temporary
+// folder) and moves that image to `png` atomically; the PNG strips of the viewer come this way.
+PlotOutcome render_gnuplot_png(const std::string& script, const std::filesystem::path& png);
+
 // The gnuplot script render_plot runs (data files named series0.dat, ... beside it), for
 // tests and for users who want to restyle a figure.
 std::string gnuplot_script(const PlotFigure& figure, const std::string& png_path,

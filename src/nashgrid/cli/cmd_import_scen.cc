@@ -17,7 +17,7 @@ struct ImportScenArgs {
   std::string out;
 };
 
-const bool registered = register_command(35, [](CLI::App& app) {
+const bool registered = register_command(35, "import-scen", [](CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "import-scen",
       "Write a scenario for the first K start/goal pairs of a Moving AI .scen file on its .map");

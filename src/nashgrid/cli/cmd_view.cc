@@ -123,7 +123,7 @@ void run_view(const ViewArgs& a) {
   }
 }
 
-const bool registered = register_command(45, [](CLI::App& app) {
+const bool registered = register_command(45, "view", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("view",
                                  "Write an HTML page that plays equilibrium paths and recorded episodes on "
                                  "the map (offline, no network)");

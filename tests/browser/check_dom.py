@@ -15,8 +15,16 @@ problems = []
 if "error" in data:
     problems.append("harness error: " + data["error"])
 sections = data.get("sections", [])
-if len(sections) != 8:
-    problems.append(f"expected 8 sections, found {len(sections)}: {[s['heading'] for s in sections]}")
+# The eight sections of the paper's reproduction, and as many more as the contents list.
+if len(sections) < 8 or len(sections) != data.get("toc", len(sections)):
+    problems.append(f"expected at least 8 sections, one per entry of the contents ({data.get('toc')}), "
+                    f"found {len(sections)}: {[s['heading'] for s in sections]}")
+viewers = data.get("viewers", [])
+if not viewers:
+    problems.append("no viewer of the built-ins' equilibrium paths")
+for v in viewers:
+    if v["error"] or v["robots"] < 2 or v["width"] <= 0:
+        problems.append(f"viewer of {v['scenario']}: {v['error'] or 'not drawn'}")
 figures = data.get("figures", [])
 if not figures:
     problems.append("no figures")
@@ -37,6 +45,6 @@ if problems:
     for p in problems:
         print("  - " + p)
     sys.exit(1)
-print(f"browser check passed: {len(sections)} sections, {len(figures)} figures, "
+print(f"browser check passed: {len(sections)} sections, {len(figures)} figures, {len(viewers)} viewers, "
       f"{len(tables)} tables ({sum(1 for t in tables if t['expect'])} with checked shapes); "
       f"screenshot in {sys.argv[1]}/report-screenshot.png")

@@ -113,7 +113,8 @@ def main():
                 problems.append(f"{page}: screenshot looks blank ({why})")
             else:
                 summary.append(f"{page}: screenshot {why}")
-        summary.append(f"{page}: opened in {rec['openMs']:.0f} ms (navigation start to laid out; "
+        together = f"; {len(data)} pages opening at once" if len(data) > 1 else ""
+        summary.append(f"{page}: opened in {rec['openMs']:.0f} ms{together} (navigation start to laid out; "
                        f"its script {rec['scriptMs']:.0f} ms; {rec['sinceHarnessMs']:.0f} ms since the harness began)")
     if problems:
         print("viewer check FAILED:")

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # CTest: writes viewer pages (every built-in; a random episode from simulate; a train run's
-# episodes and learned Q; a 32x32 map with a 1,000-step episode), opens them in headless
+# episodes and learned Q; a graph; three robots; a 32x32 map with a 1,000-step episode), opens them in headless
 # Chromium from file:// with every network request refused, drives them (step through the
 # equilibrium path, drag a robot, step through each episode) and checks the DOM against
 # `nashgrid analyze` and the episode files; checks that screenshots are not blank; prints
@@ -42,7 +42,16 @@ cp "$out/train-paper-2/episodes.jsonl" "$out/paper-2-learned.episodes.jsonl"
 "$bin" view paper-2 --episodes "$out/paper-2-learned.episodes.jsonl" --learned "$out/train-paper-2/q.json" \
   --out "$out/paper-2-learned.html" 2>/dev/null
 cp "$out/paper-2.analyze.json" "$out/paper-2-learned.analyze.json"
-pages+=(gg2-random.html paper-2-learned.html)
+# A graph topology (equilibrium and drag) and three robots (an episode, no equilibrium).
+examples="$here/../../docs/viewer-examples"
+"$bin" view "$examples/graph.yaml" --out "$out/graph.html" 2>/dev/null
+"$bin" analyze "$examples/graph.yaml" --format json >"$out/graph.analyze.json"
+echo "$examples/graph.yaml" >"$out/graph.scenario"  # what analyze --state is given for the drag
+"$bin" simulate "$examples/three.yaml" --episodes 2 --seed 4 --record-episodes 2 \
+  --record-file "$out/three.episodes.jsonl" >/dev/null
+"$bin" view "$examples/three.yaml" --equilibrium none --episodes "$out/three.episodes.jsonl" \
+  --out "$out/three.html" 2>/dev/null
+pages+=(gg2-random.html paper-2-learned.html graph.html three.html)
 
 cp "$here/viewer_harness.html" "$out/harness.html"
 list="$(IFS=,; echo "${pages[*]}")"
@@ -57,12 +66,14 @@ if m:
         for v in rec.get("views", []):
             if v.get("dragged"):
                 stem = os.path.splitext(rec["page"])[0]
+                named = os.path.join(out, stem + ".scenario")
+                scenario = open(named).read().strip() if os.path.exists(named) else v["scenario"]
                 with open(os.path.join(out, stem + ".drag.json"), "w") as f:
-                    subprocess.run([binary, "analyze", v["scenario"], "--state", v["dragged"]["state"],
+                    subprocess.run([binary, "analyze", scenario, "--state", v["dragged"]["state"],
                                     "--format", "json"], stdout=f, check=True)
 PY
-# One screenshot per topology: voxel floors, hexagons, squares.
-for p in paper-1.html paper-2.html hu-wellman-gg1.html; do
+# One screenshot per topology: voxel floors, hexagons, squares, a graph; and three robots.
+for p in paper-1.html paper-2.html hu-wellman-gg1.html graph.html three.html; do
   timeout 60 "$browser" "${flags[@]}" --window-size=1300,900 --hide-scrollbars \
     --screenshot="$out/${p%.html}.png" "file://$out/$p" >/dev/null 2>&1 || true
 done

@@ -64,6 +64,7 @@ ReproductionSummary reproduce_paper(const ReproductionOptions& options, std::ost
   ctx.seeds = options.seeds > 0 ? options.seeds : (options.quick ? 3 : 20);
 
   write_analysis_sections(ctx);
+  write_viewer_section(ctx);
   write_learning_sections(ctx);
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

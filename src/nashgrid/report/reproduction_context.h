@@ -30,7 +30,9 @@ struct ReproductionContext {
 
 // Sections 1-4: the analysis (Tables 1-4, the lower floor, the thresholds).
 void write_analysis_sections(ReproductionContext& ctx);
-// Sections 5-7: the learning experiments and the future work.
+// The built-ins' equilibrium paths played on their maps (viewer/page.h).
+void write_viewer_section(ReproductionContext& ctx);
+// The learning experiments and the future work.
 void write_learning_sections(ReproductionContext& ctx);
 
 }  // namespace nashgrid

@@ -108,10 +108,17 @@ MapLayout map_layout(const Scenario& scenario) {
     case TopologyKind::kGraph: {
       L.unit = 56;
       const double step = L.unit * 1.6;
+      // Cells left at the default coordinates (index, 0, 0) go round a circle instead of along
+      // a line, so that links do not overlap.
+      const bool on_a_line = b.lo[1] == b.hi[1] && cells > 2;
+      const double radius = std::max(step, step * cells / (2 * M_PI));
       for (int c = 0; c < cells; ++c) {
         const auto& k = t.cell(c).coord;
-        L.centre[c] = {kPad + L.unit / 2 + (k[0] - b.lo[0]) * step,
-                       kPad + L.unit / 2 + (k[1] - b.lo[1]) * step};
+        const double a = 2 * M_PI * c / cells - M_PI / 2;
+        L.centre[c] = on_a_line ? Point{kPad + L.unit / 2 + radius * (1 + std::cos(a)),
+                                        kPad + L.unit / 2 + radius * (1 + std::sin(a))}
+                                : Point{kPad + L.unit / 2 + (k[0] - b.lo[0]) * step,
+                                        kPad + L.unit / 2 + (k[1] - b.lo[1]) * step};
         L.outline[c] = regular(L.centre[c], L.unit / 2, 12, 15);
         for (int m = 0; m < t.num_moves(); ++m) {
           int to = t.neighbour(c, m);
@@ -120,8 +127,8 @@ MapLayout map_layout(const Scenario& scenario) {
       }
       std::sort(L.links.begin(), L.links.end());
       L.links.erase(std::unique(L.links.begin(), L.links.end()), L.links.end());
-      L.width = 2 * kPad + L.unit + (b.hi[0] - b.lo[0]) * step;
-      L.height = 2 * kPad + L.unit + (b.hi[1] - b.lo[1]) * step;
+      L.width = 2 * kPad + L.unit + (on_a_line ? 2 * radius : (b.hi[0] - b.lo[0]) * step);
+      L.height = 2 * kPad + L.unit + (on_a_line ? 2 * radius : (b.hi[1] - b.lo[1]) * step);
       break;
     }
   }
@@ -251,9 +258,15 @@ Scene step_scene(const MapLayout& L, const StochasticGame& game, StateId s, cons
   for (int p = 0; p < game.num_players(); ++p) {
     Point a = robot_point(L, from, p);
     if (m.target[p] != from[p]) {
-      Point b = L.centre[m.target[p]];
+      Point from_point = a, b = L.centre[m.target[p]];
+      // Robots swapping cells would draw one line twice: each arrow moves aside a little.
+      const double dx = b[0] - a[0], dy = b[1] - a[1], len = std::hypot(dx, dy), side = 4.0 * (2 * p - 1);
+      if (len > 0 && game.num_players() == 2) {
+        from_point = {a[0] - dy / len * side, a[1] + dx / len * side};
+        b = {b[0] - dy / len * side, b[1] + dx / len * side};
+      }
       const bool missed = m.next[p] != m.target[p];
-      out.arrow(a, b, robot_colour(p), 3, missed, "ng-arrow");
+      out.arrow(from_point, b, robot_colour(p), 3, missed, "ng-arrow");
     }
     if (m.bounced[p]) out.circle(a, L.unit * 0.36, "none", "#d62728", 3, "ng-bounce");
   }

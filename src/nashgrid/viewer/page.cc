@@ -60,7 +60,9 @@ std::string viewer_fragment(const Scenario& sc, const StochasticGame& game,
     }
   }
   std::string out = "<div class=\"ng-viewer\" data-scenario=\"" + xml_escape(sc.name) + "\">\n";
-  out += "<div class=\"ng-left\">\n<div class=\"ng-map\">\n" + svg_document(map, extra) + "</div>\n";
+  // Small maps grow to at most twice their drawn size (text stays readable, not huge).
+  out += "<div class=\"ng-left\">\n<div class=\"ng-map\" style=\"max-width:" +
+         std::to_string(static_cast<int>(2 * map.width)) + "px\">\n" + svg_document(map, extra) + "</div>\n";
   out +=
       "<div class=\"ng-controls\">"
       "<select class=\"ng-source\" aria-label=\"what to play\"></select>"

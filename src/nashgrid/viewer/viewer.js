@@ -99,9 +99,14 @@
         if (t !== frame.pos[r]) {
           var bx = M.x[t], by = M.y[t], dx = bx - a[0], dy = by - a[1], len = Math.hypot(dx, dy);
           if (len > 8) { bx -= dx / len * 4; by -= dy / len * 4; }
+          var a1 = a;
+          if (len > 0 && n === 2) {  // robots swapping cells: each arrow a little aside
+            var side = 4 * (2 * r - 1), ox = -dy / len * side, oy = dx / len * side;
+            a1 = [a[0] + ox, a[1] + oy]; bx += ox; by += oy;
+          }
           var missed = out[1][r] !== t;
           gArrows.appendChild(svgEl('line', {
-            x1: a[0], y1: a[1], x2: bx, y2: by, stroke: D.robots[r].colour, 'stroke-width': 3,
+            x1: a1[0], y1: a1[1], x2: bx, y2: by, stroke: D.robots[r].colour, 'stroke-width': 3,
             'marker-end': 'url(#ng-head)', 'stroke-dasharray': missed ? '4 3' : 'none', class: 'ng-arrow'
           }));
         }
@@ -393,6 +398,17 @@
     if (D.play) load('start');
     else if (D.episodes.length) load('e0');
     else { frames = [{ s: startLocal, pos: positions(startLocal) }]; show(0); }
+    // A page with one viewer opens where its address says: #state=5,6 (the equilibrium path
+    // from there), #episode=K, and &step=N.
+    if (document.querySelectorAll('.ng-viewer').length === 1 && location.hash.length > 1) {
+      var want = new URLSearchParams(location.hash.slice(1));
+      if (want.has('episode') && D.episodes[Number(want.get('episode'))]) load('e' + Number(want.get('episode')));
+      if (want.has('state')) {
+        var s0 = byPlacement.get(want.get('state').split(',').map(function (l) { return M.label.indexOf(l); }).join(','));
+        if (s0 !== undefined) { chosenState = s0; chosenOption.disabled = false; load('chosen'); }
+      }
+      if (want.has('step')) show(Number(want.get('step')));
+    }
 
     // For tests and scripting: what the page shows, and the same moves a user makes.
     root.ngViewer = {

@@ -68,6 +68,18 @@ function(nashgrid_layer name)
   set(NASHGRID_LAYERS ${NASHGRID_LAYERS} nashgrid_${name} PARENT_SCOPE)
 endfunction()
 
+# nashgrid_embed_file(<target> <file> <symbol> <what>): the bytes of <file> become
+# `const char nashgrid::detail::<symbol>[]` inside <target> (cmake/embed_file.cmake).
+function(nashgrid_embed_file target file symbol what)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${symbol}_data.cc)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DFILE=${file} -DOUT=${out} -DSYMBOL=${symbol}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_file.cmake
+    DEPENDS ${file} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_file.cmake ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_common.cmake
+    COMMENT "Embedding ${what}" VERBATIM)
+  target_sources(${target} PRIVATE ${out})
+endfunction()
+
 nashgrid_layer(core DEPS PkgConfig::GMPXX)
 nashgrid_layer(equilibrium DEPS nashgrid_core PRIVATE_DEPS PkgConfig::CLP)
 nashgrid_layer(topology DEPS nashgrid_core)
@@ -89,24 +101,11 @@ nashgrid_layer(experiment DEPS nashgrid_learning nashgrid_analysis Threads::Thre
                PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt)
 # The viewer (nashgrid view): pages that play paths and episodes; its script travels inside it.
 nashgrid_layer(viewer DEPS nashgrid_experiment nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
-add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_script_data.cc
-  COMMAND ${CMAKE_COMMAND} -DFILE=${NASHGRID_SRC}/viewer/viewer.js
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_script_data.cc -DSYMBOL=kViewerScript
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_file.cmake
-  DEPENDS ${NASHGRID_SRC}/viewer/viewer.js ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_file.cmake
-          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_common.cmake
-  COMMENT "Embedding the viewer's script" VERBATIM)
-target_sources(nashgrid_viewer PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/viewer_script_data.cc)
+nashgrid_embed_file(nashgrid_viewer ${NASHGRID_SRC}/viewer/viewer.js kViewerScript "the viewer's script")
 nashgrid_layer(report DEPS nashgrid_experiment nashgrid_viewer nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt)
 # The paper's published numbers travel inside the report library (compared, never expected).
-add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/paper_published_data.cc
-  COMMAND ${CMAKE_COMMAND} -DFILE=${CMAKE_CURRENT_SOURCE_DIR}/data/paper_published.json
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/paper_published_data.cc -DSYMBOL=kPublishedJson
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_file.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/paper_published.json ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_file.cmake
-          ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_common.cmake
-  COMMENT "Embedding the paper's published numbers" VERBATIM)
-target_sources(nashgrid_report PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/paper_published_data.cc)
+nashgrid_embed_file(nashgrid_report ${CMAKE_CURRENT_SOURCE_DIR}/data/paper_published.json kPublishedJson
+                    "the paper's published numbers")
 install(FILES data/paper_published.json DESTINATION ${CMAKE_INSTALL_DATADIR}/nashgrid)
 
 # The whole library in one name.

@@ -9,23 +9,8 @@
 set -euo pipefail
 bin="$1"; out="$2"
 here="$(cd "$(dirname "$0")" && pwd)"
-browser=""
-for b in chromium chromium-browser google-chrome; do
-  if command -v "$b" >/dev/null 2>&1; then browser="$(command -v "$b")"; break; fi
-done
-if [ -z "$browser" ]; then
-  echo "SKIP: Chromium is not installed (scripts/deps.sh chromium installs it)" >&2
-  exit 77
-fi
+source "$here/chromium.sh"
 rm -rf "$out"; mkdir -p "$out"; out="$(cd "$out" && pwd)"
-profile="$(mktemp -d)"
-trap 'rm -rf "$profile"' EXIT
-# No network: no DNS, and a proxy that refuses everything, besides the background-traffic flags.
-flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run
-       --disable-background-networking --disable-component-update --disable-sync
-       --disable-dev-shm-usage --user-data-dir="$profile" --allow-file-access-from-files
-       "--host-resolver-rules=MAP * ~NOTFOUND" --proxy-server=127.0.0.1:9)
-
 pages=()
 for s in paper-1 paper-2 hu-wellman-gg1 hu-wellman-gg2; do
   "$bin" view "$s" --out "$out/$s.html" 2>/dev/null
@@ -55,7 +40,7 @@ pages+=(gg2-random.html paper-2-learned.html graph.html three.html)
 
 cp "$here/viewer_harness.html" "$out/harness.html"
 list="$(IFS=,; echo "${pages[*]}")"
-timeout 120 "$browser" "${flags[@]}" --dump-dom "file://$out/harness.html?pages=$list" >"$out/dom.html" 2>/dev/null
+timeout 120 "$browser" "${chromium_flags[@]}" --dump-dom "file://$out/harness.html?pages=$list" >"$out/dom.html" 2>/dev/null
 # The states the harness dragged robot 1 to: ask analyze for their paths.
 python3 - "$out" "$bin" <<'PY'
 import html, json, re, subprocess, sys, os
@@ -74,7 +59,7 @@ if m:
 PY
 # One screenshot per topology: voxel floors, hexagons, squares, a graph; and three robots.
 for p in paper-1.html paper-2.html hu-wellman-gg1.html graph.html three.html; do
-  timeout 60 "$browser" "${flags[@]}" --window-size=1300,900 --hide-scrollbars \
+  timeout 60 "$browser" "${chromium_flags[@]}" --window-size=1300,900 --hide-scrollbars \
     --screenshot="$out/${p%.html}.png" "file://$out/$p" >/dev/null 2>&1 || true
 done
 python3 "$here/check_viewer.py" "$out" <"$out/dom.html"
@@ -91,7 +76,7 @@ PY
   --record-file "$out/open32.episodes.jsonl" >/dev/null
 "$bin" view "$out/open32.yaml" --equilibrium none --episodes "$out/open32.episodes.jsonl" --out "$out/open32.html" 2>/dev/null
 for run in 1 2; do
-  dom32="$(timeout 120 "$browser" "${flags[@]}" --dump-dom "file://$out/harness.html?pages=open32.html" 2>/dev/null)"
+  dom32="$(timeout 120 "$browser" "${chromium_flags[@]}" --dump-dom "file://$out/harness.html?pages=open32.html" 2>/dev/null)"
   python3 "$here/check_viewer.py" "$out" <<<"$dom32" | sed "s/^/run $run: /"
 done
 ls -l "$out/open32.html" | awk '{print "open32.html: " $5 " bytes"}'

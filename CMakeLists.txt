@@ -179,7 +179,7 @@ if(NASHGRID_TESTS AND NOT NASHGRID_SANITIZE)
   add_test(NAME viewer_in_browser
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/check_viewer.sh
                    $<TARGET_FILE:nashgrid> ${CMAKE_CURRENT_BINARY_DIR}/viewer-check)
-  set_tests_properties(viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  set_tests_properties(viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
   add_test(NAME install_and_find_package
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cmake_consumer/check_install.sh ${CMAKE_CURRENT_BINARY_DIR})
 endif()

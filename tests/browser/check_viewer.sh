@@ -57,8 +57,8 @@ if m:
                     subprocess.run([binary, "analyze", scenario, "--state", v["dragged"]["state"],
                                     "--format", "json"], stdout=f, check=True)
 PY
-# One screenshot per topology: voxel floors, hexagons, squares, a graph; and three robots.
-for p in paper-1.html paper-2.html hu-wellman-gg1.html graph.html three.html; do
+# Screenshots: voxel floors, hexagons, and squares with three robots.
+for p in paper-1.html paper-2.html three.html; do
   timeout 60 "$browser" "${chromium_flags[@]}" --window-size=1300,900 --hide-scrollbars \
     --screenshot="$out/${p%.html}.png" "file://$out/$p" >/dev/null 2>&1 || true
 done

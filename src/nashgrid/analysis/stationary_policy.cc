@@ -81,18 +81,6 @@ Rational simplest_rational_between(const Rational& lo_in, const Rational& hi_in)
   return lo_in;
 }
 
-double nearest_double(const Rational& q) {
-  double d = q.get_d();
-  if (!std::isfinite(d)) return d;
-  double best = d;
-  Rational err = abs(rational_from_double(d) - q);
-  for (double c : {std::nextafter(d, HUGE_VAL), std::nextafter(d, -HUGE_VAL)}) {
-    Rational e = abs(rational_from_double(c) - q);
-    if (e < err) err = e, best = c;
-  }
-  return best;
-}
-
 Rational simplest_rational_within(double x, double tol) {
   Rational c = rational_from_double(x), t = rational_from_double(std::abs(tol));
   return simplest_rational_between(c - t, c + t);

@@ -68,9 +68,6 @@ class ExactPolicy : public PolicyTable<Rational> {
 ExactPolicy rationalize(const StochasticGame& game, const StationaryPolicy& policy, double tolerance = 1e-9);
 StationaryPolicy to_double(const StochasticGame& game, const ExactPolicy& policy);
 
-// The double nearest to q (GMP's get_d truncates, so 9801/100 would print as 98.00999...).
-double nearest_double(const Rational& q);
-
 // The simplest rational (smallest denominator) in [x - tol, x + tol] (Stern-Brocot search).
 Rational simplest_rational_within(double x, double tol);
 // The simplest rational in the closed interval [lo, hi] (lo <= hi).

@@ -50,20 +50,6 @@ std::string num(const Rational& v) { return to_string(v); }
 nlohmann::json jnum(double v) { return v == 0 ? 0.0 : v; }
 nlohmann::json jnum(const Rational& v) { return to_string(v); }
 
-// The double nearest to q (GMP's get_d truncates toward zero).
-double nearest_double(const Rational& q) {
-  const double d = q.get_d();
-  if (!std::isfinite(d)) return d;
-  double best = d;
-  Rational best_err = abs(Rational(rational_from_double(d)) - q);
-  for (double c : {std::nextafter(d, INFINITY), std::nextafter(d, -INFINITY)}) {
-    if (!std::isfinite(c)) continue;
-    Rational err = abs(rational_from_double(c) - q);
-    if (err < best_err) best = c, best_err = err;
-  }
-  return best;
-}
-
 // Without --exact, games read from a file (exact numbers) are still solved exactly by the
 // two-player methods, and the results rounded once to the nearest double: correct to the
 // last digit, unlike a floating-point solve.

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <string>
 
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
@@ -29,6 +32,38 @@ TEST(Rational, PrintsLowestTerms) {
   EXPECT_EQ(to_string(Rational(10000, 134)), "5000/67");
   EXPECT_EQ(to_string(Rational(-6, 3)), "-2");
   EXPECT_EQ(to_string(rational_from_double(0.5)), "1/2");
+}
+
+TEST(Rational, NearestDoubleRoundsWhereGetDTruncates) {
+  const Rational q(9801, 100);
+  EXPECT_EQ(nearest_double(q), 98.01);  // the literal is the nearest double, by the C++ standard
+  EXPECT_EQ(to_double(q), 98.01);
+  EXPECT_EQ(nearest_double(-q), -98.01);
+  EXPECT_EQ(nearest_double(Rational(1, 3)), 1.0 / 3.0);  // IEEE division is correctly rounded
+  EXPECT_EQ(nearest_double(Rational(0)), 0.0);
+  // Exactly halfway between 1 and the next double: ties go to the even one, 1.
+  const double up = std::nextafter(1.0, 2.0);
+  EXPECT_EQ(nearest_double((Rational(1) + rational_from_double(up)) / 2), 1.0);
+  const double up2 = std::nextafter(up, 2.0);  // halfway between up (odd) and up2 (even)
+  EXPECT_EQ(nearest_double((rational_from_double(up) + rational_from_double(up2)) / 2), up2);
+}
+
+// Against an independent method: glibc's strtod (correctly rounded) of a 60-digit decimal
+// expansion, which lands on the same double unless q is within 10^-60 of a tie.
+TEST(Rational, NearestDoubleAgreesWithStrtodOnRandomFractions) {
+  Rng rng(20261221);
+  for (int k = 0; k < 2000; ++k) {
+    const long num = static_cast<long>(1 + rng.uniform_int(1000000000)) * (k % 2 ? -1 : 1);
+    const long den = static_cast<long>(1 + rng.uniform_int(1000000000));
+    const Rational q(num, den);
+    mpf_class f(q, 256);
+    mp_exp_t exp = 0;
+    const std::string digits = f.get_str(exp, 10, 60);
+    const bool negative = digits[0] == '-';
+    const std::string text =
+        std::string(negative ? "-" : "") + "0." + digits.substr(negative ? 1 : 0) + "e" + std::to_string(exp);
+    EXPECT_EQ(nearest_double(q), std::strtod(text.c_str(), nullptr)) << to_string(q);
+  }
 }
 
 TEST(Error, MessageNamesFileLineColumnAndField) {

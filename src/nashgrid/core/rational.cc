@@ -1,9 +1,26 @@
 #include "nashgrid/core/rational.h"
 
+#include <bit>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 
 namespace nashgrid {
+
+double nearest_double(const Rational& q) {
+  const double d = q.get_d();  // truncated toward zero: the nearest is d or its neighbour
+  if (!std::isfinite(d)) return d;
+  double best = d;
+  Rational best_err = abs(rational_from_double(d) - q);
+  for (double c : {std::nextafter(d, HUGE_VAL), std::nextafter(d, -HUGE_VAL)}) {
+    if (!std::isfinite(c)) continue;
+    const Rational err = abs(rational_from_double(c) - q);
+    // A tie between two neighbours goes to the one with an even last bit.
+    if (err < best_err || (err == best_err && (std::bit_cast<std::uint64_t>(c) & 1) == 0))
+      best = c, best_err = err;
+  }
+  return best;
+}
 
 std::string to_string(const Rational& q) {
   Rational c = q;

@@ -22,6 +22,9 @@ std::optional<Rational> parse_rational(std::string_view text);
 // The exact rational value of a finite double (every double is a dyadic rational).
 Rational rational_from_double(double x);
 
-inline double to_double(const Rational& q) { return q.get_d(); }
+// The double nearest to q, ties to even (GMP's get_d truncates toward zero, so 9801/100 would
+// print as 98.00999...). The one conversion for anything a person or a file sees.
+double nearest_double(const Rational& q);
+inline double to_double(const Rational& q) { return nearest_double(q); }
 
 }  // namespace nashgrid

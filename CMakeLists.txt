@@ -74,9 +74,12 @@ set(NASHGRID_SRC ${CMAKE_CURRENT_SOURCE_DIR}/src/nashgrid)
 set(NASHGRID_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set(NASHGRID_LAYERS "")
 
-# nashgrid_layer(<name> [DEPS <targets>...] [PRIVATE_DEPS <targets>...])
+# nashgrid_layer(<name> [DEPS <targets>...] [PRIVATE_DEPS <targets>...] [INTERNAL <headers>...])
+# Every header of the layer is installed as <nashgrid/<name>/...> except those named INTERNAL
+# (implementation details and test helpers); the install test checks that the installed
+# headers compile on their own, so a public header cannot include an internal one.
 function(nashgrid_layer name)
-  cmake_parse_arguments(L "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(L "" "" "DEPS;PRIVATE_DEPS;INTERNAL" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${NASHGRID_SRC}/${name}/*.cc)
   list(FILTER srcs EXCLUDE REGEX "(_test|_bench)\\.cc$")
   file(GLOB hdrs CONFIGURE_DEPENDS ${NASHGRID_SRC}/${name}/*.h)
@@ -97,7 +100,14 @@ function(nashgrid_layer name)
   else()
     target_link_libraries(nashgrid_${name} INTERFACE ${L_DEPS})
   endif()
-  install(FILES ${hdrs} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/nashgrid/${name})
+  set(public_hdrs ${hdrs})
+  foreach(h ${L_INTERNAL})
+    if(NOT EXISTS ${NASHGRID_SRC}/${name}/${h})
+      message(FATAL_ERROR "nashgrid_layer(${name}): INTERNAL header ${h} does not exist")
+    endif()
+    list(REMOVE_ITEM public_hdrs ${NASHGRID_SRC}/${name}/${h})
+  endforeach()
+  install(FILES ${public_hdrs} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/nashgrid/${name})
   set(NASHGRID_LAYERS ${NASHGRID_LAYERS} nashgrid_${name} PARENT_SCOPE)
 endfunction()
 
@@ -114,7 +124,8 @@ function(nashgrid_embed_file target file symbol what)
 endfunction()
 
 nashgrid_layer(core DEPS PkgConfig::GMPXX)
-nashgrid_layer(equilibrium DEPS nashgrid_core PRIVATE_DEPS PkgConfig::CLP ${NASHGRID_CLP_EXTRA})
+nashgrid_layer(equilibrium DEPS nashgrid_core PRIVATE_DEPS PkgConfig::CLP ${NASHGRID_CLP_EXTRA}
+               INTERNAL mask_map.h vertex_search.h)
 nashgrid_layer(topology DEPS nashgrid_core)
 nashgrid_layer(scenario DEPS nashgrid_topology PRIVATE_DEPS ${NASHGRID_YAML_CPP})
 # The built-in scenarios are scenarios/*.yaml, embedded into the scenario library at build time.
@@ -128,17 +139,20 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios_data.cc
   COMMENT "Embedding the built-in scenarios" VERBATIM)
 target_sources(nashgrid_scenario PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios_data.cc)
 nashgrid_layer(game DEPS nashgrid_scenario)
-nashgrid_layer(analysis DEPS nashgrid_game nashgrid_equilibrium)
+nashgrid_layer(analysis DEPS nashgrid_game nashgrid_equilibrium INTERNAL test_games.h)
 nashgrid_layer(learning DEPS nashgrid_game nashgrid_equilibrium)
 nashgrid_layer(experiment DEPS nashgrid_learning nashgrid_analysis Threads::Threads
                PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt-header-only)
 # The viewer (nashgrid view): pages that play paths and episodes; its script travels inside it.
 nashgrid_layer(viewer DEPS nashgrid_experiment nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt-header-only)
 nashgrid_embed_file(nashgrid_viewer ${NASHGRID_SRC}/viewer/viewer.js kViewerScript "the viewer's script")
-nashgrid_layer(report DEPS nashgrid_experiment nashgrid_viewer nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt-header-only)
+nashgrid_layer(report DEPS nashgrid_experiment nashgrid_viewer nlohmann_json::nlohmann_json PRIVATE_DEPS fmt::fmt-header-only
+               INTERNAL reproduction_context.h)
 # The paper's published numbers travel inside the report library (compared, never expected).
 nashgrid_embed_file(nashgrid_report ${CMAKE_CURRENT_SOURCE_DIR}/data/paper_published.json kPublishedJson
                     "the paper's published numbers")
+# The solver library's umbrella header, <nashgrid/equilibrium.h> (docs/equilibrium.md).
+install(FILES ${NASHGRID_SRC}/equilibrium.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/nashgrid)
 install(FILES data/paper_published.json DESTINATION ${CMAKE_INSTALL_DATADIR}/nashgrid)
 
 # The whole library in one name.
@@ -222,6 +236,14 @@ if(NASHGRID_TESTS AND NOT NASHGRID_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/check_viewer.sh
                    $<TARGET_FILE:nashgrid> ${CMAKE_CURRENT_BINARY_DIR}/viewer-check)
   set_tests_properties(viewer_in_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  # docs/equilibrium.md's example, built against the solver library alone and run; the page
+  # must show the file as it is.
+  add_executable(example_solve_four_ways examples/solve_four_ways.cc)
+  target_link_libraries(example_solve_four_ways PRIVATE nashgrid_equilibrium)
+  add_test(NAME example_solve_four_ways COMMAND example_solve_four_ways)
+  add_test(NAME example_solve_four_ways_in_docs
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs_example.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/docs/equilibrium.md ${CMAKE_CURRENT_SOURCE_DIR}/examples/solve_four_ways.cc)
   add_test(NAME install_and_find_package
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cmake_consumer/check_install.sh ${CMAKE_CURRENT_BINARY_DIR})
 endif()

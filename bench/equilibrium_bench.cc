@@ -15,6 +15,7 @@
 #include "nashgrid/equilibrium/lrsnash_io.h"
 #include "nashgrid/equilibrium/stage_solver.h"
 #include "nashgrid/equilibrium/vertex_enumeration.h"
+#include "nashgrid/equilibrium/vertex_search.h"
 
 namespace nashgrid {
 namespace {

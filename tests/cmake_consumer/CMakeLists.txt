@@ -6,3 +6,10 @@ set(CMAKE_CXX_STANDARD 20)
 find_package(nashgrid REQUIRED)
 add_executable(consumer main.cc)
 target_link_libraries(consumer PRIVATE nashgrid::equilibrium)
+# docs/equilibrium.md's example, built against the installed package as a user would.
+add_executable(solve_four_ways ${NASHGRID_EXAMPLE})
+target_link_libraries(solve_four_ways PRIVATE nashgrid::equilibrium)
+# One file that includes every installed header: each must find what it includes among the
+# installed ones (check_install.sh writes the file).
+add_library(all_headers OBJECT ${NASHGRID_ALL_HEADERS})
+target_link_libraries(all_headers PRIVATE nashgrid::nashgrid)

@@ -1,5 +1,5 @@
 // Solves matching pennies with the installed equilibrium library: each player mixes 1/2, 1/2.
-#include <nashgrid/equilibrium/lemke_howson.h>
+#include <nashgrid/equilibrium.h>
 
 #include <iostream>
 

@@ -11,6 +11,7 @@
 #include "nashgrid/equilibrium/selection.h"
 #include "nashgrid/equilibrium/verify.h"
 #include "nashgrid/equilibrium/vertex_enumeration.h"
+#include "nashgrid/equilibrium/vertex_search.h"
 
 namespace nashgrid {
 

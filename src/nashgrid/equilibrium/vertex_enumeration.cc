@@ -8,6 +8,7 @@
 #include "nashgrid/equilibrium/polytope_form.h"
 #include "nashgrid/equilibrium/reverse_search.h"
 #include "nashgrid/equilibrium/verify.h"
+#include "nashgrid/equilibrium/vertex_search.h"
 
 namespace nashgrid {
 

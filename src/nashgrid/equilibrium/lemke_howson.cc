@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <type_traits>
 
@@ -13,9 +14,40 @@ namespace nashgrid {
 
 namespace {
 
-// A lexicographic path visits each pair of perturbed vertices at most once; this bound only
-// guards the floating-point engine, whose tie tolerance could in principle break that.
-constexpr long kMaxPivots = 200000;
+// Why the path is finite. In exact arithmetic the lexicographic rule makes every pivot well
+// defined and the path visits each almost-complementary basis pair at most once (von Stengel
+// 2007, thm. 3.4 with the perturbation of sec. 3.6), so it ends; kExactPivotGuard only turns a
+// bug into an error instead of a hang. In doubles the tie tolerance can misjudge an entry and
+// the path can revisit a basis pair and then cycle forever (tests/data/nfg/lh_double_cycle.nfg
+// did, until the old limit of 200,000 pivots). Two guards end it: Brent's cycle detection on
+// the pair of bases (a cycle of length L starting after mu pivots is found within mu + 2L
+// pivots), and a pivot limit proportional to the size of the game. Either makes the double
+// path return false, and every caller then solves exactly.
+constexpr long kExactPivotGuard = 50000000;
+
+long double_pivot_limit(int m, int n) {
+  const long k = m + n;
+  return std::max(1000L, 50 * k * k);
+}
+
+// 64-bit key of one variable in one of the two bases (Zobrist hashing: the key of a basis
+// pair is the xor of its members' keys, updated in O(1) per pivot).
+std::uint64_t zobrist(int var, bool in_p) {
+  std::uint64_t x = static_cast<std::uint64_t>(var) * 2 + (in_p ? 1 : 0) + 0x9e3779b97f4a7c15ULL;
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  x ^= x >> 31;
+  return x;
+}
+
+template <class Num>
+std::uint64_t basis_key(const detail::LexDictionary<Num>& d, bool in_p) {
+  std::uint64_t h = 0;
+  for (int r = 0; r < d.rows(); ++r) h ^= zobrist(d.basic_var(r), in_p);
+  return h;
+}
 
 void check_label(int label, int m, int n) {
   if (m <= 0 || n <= 0) throw Error("lemke_howson: the game has no actions");
@@ -24,29 +56,45 @@ void check_label(int label, int m, int n) {
 }
 
 // Complementary pivoting from the artificial equilibrium (both dictionaries at their slack
-// bases). Returns false on hitting the pivot limit. An entering column without a positive
-// entry cannot occur in exact arithmetic (the polytopes are bounded), so there it is an
-// internal error; in doubles it happens when the tie tolerance misjudges entries of a
-// near-degenerate game, and the path returns false so that the caller solves exactly.
+// bases). Returns kDone at an equilibrium, kCycle when a basis pair repeats (Brent), kLimit at
+// the pivot limit, kUnbounded when the entering column has no positive entry (impossible in
+// exact arithmetic, where the polytopes are bounded; in doubles it happens when the tie
+// tolerance misjudges entries of a near-degenerate game). `pivots` counts the pivots made.
+// A hash collision can only report a false cycle (never miss a true one), which sends a double
+// path to the exact method: slower, still right.
 template <class Num>
-bool complementary_pivoting(detail::LexDictionary<Num>& p, detail::LexDictionary<Num>& q, int m, int label) {
+LemkeHowsonWorkspace::Status complementary_pivoting(detail::LexDictionary<Num>& p,
+                                                    detail::LexDictionary<Num>& q, int m, int label,
+                                                    long limit, long& pivots) {
+  using Status = LemkeHowsonWorkspace::Status;
   int entering = label;
   bool in_p = label < m;  // x_k is nonbasic in P; y_{k-m} is nonbasic in Q
-  for (long it = 0; it < kMaxPivots; ++it) {
+  std::uint64_t key = basis_key(p, true) ^ basis_key(q, false);
+  // Brent: `saved` is the key at the last power of two; a repeat within the current window of
+  // `power` pivots is a cycle. The state is the basis pair plus which side enters next.
+  std::uint64_t saved = key ^ (in_p ? 1 : 0);
+  long power = 1, lam = 0;
+  for (pivots = 0; pivots < limit;) {
     detail::LexDictionary<Num>& d = in_p ? p : q;
     const int c = d.col_of(entering);
     const int r = d.lex_min_ratio(c);
-    if (r < 0) {
-      if constexpr (std::is_same_v<Num, double>) return false;
-      throw SolverError("lemke_howson: unbounded ray (internal error)");
-    }
+    if (r < 0) return Status::kUnbounded;
     const int leaving = d.basic_var(r);
     d.pivot(r, c);
-    if (leaving == label) return true;
+    ++pivots;
+    if (leaving == label) return Status::kDone;
+    key ^= zobrist(leaving, in_p) ^ zobrist(entering, in_p);
     entering = leaving;
     in_p = !in_p;
+    const std::uint64_t state = key ^ (in_p ? 1 : 0);
+    if (state == saved) return Status::kCycle;
+    if (++lam == power) {
+      saved = state;
+      power *= 2;
+      lam = 0;
+    }
   }
-  return false;
+  return Status::kLimit;
 }
 
 template <class Num>
@@ -54,8 +102,12 @@ std::vector<std::vector<Rational>> exact_path(const std::vector<Num>& a, const s
                                               int n, int label) {
   detail::LexDictionary<Num> p, q;
   detail::init_polytopes(a.data(), b.data(), m, n, p, q);
-  if (!complementary_pivoting(p, q, m, label))
-    throw SolverError("lemke_howson: pivot limit (internal error)");
+  long pivots = 0;
+  const auto status = complementary_pivoting(p, q, m, label, kExactPivotGuard, pivots);
+  if (status != LemkeHowsonWorkspace::Status::kDone)
+    throw SolverError(std::string("lemke_howson: exact path ended without an equilibrium (") +
+                      LemkeHowsonWorkspace::status_name(status) + " after " + std::to_string(pivots) +
+                      " pivots; internal error)");
   std::vector<std::vector<Rational>> s(2);
   auto normalized = [](const detail::LexDictionary<Num>& d, int first, int count) {
     mpz_class sum = 0;
@@ -122,13 +174,28 @@ std::vector<std::vector<Rational>> lemke_howson_exact_strategies(const Bimatrix<
   return exact_path(za, zb, m, n, label);
 }
 
+const char* LemkeHowsonWorkspace::status_name(Status s) {
+  switch (s) {
+    case Status::kDone:
+      return "equilibrium";
+    case Status::kCycle:
+      return "cycle";
+    case Status::kLimit:
+      return "pivot limit";
+    case Status::kUnbounded:
+      return "unbounded ray";
+  }
+  return "?";
+}
+
 bool LemkeHowsonWorkspace::solve(std::span<const double> a, std::span<const double> b, int m, int n,
                                  int label, std::span<double> x, std::span<double> y) {
   check_label(label, m, n);
   detail::scale_to_unit_range(a, sa_);
   detail::scale_to_unit_range(b, sb_);
   detail::init_polytopes(sa_.data(), sb_.data(), m, n, p_, q_);
-  if (!complementary_pivoting(p_, q_, m, label)) return false;
+  status_ = complementary_pivoting(p_, q_, m, label, double_pivot_limit(m, n), pivots_);
+  if (status_ != Status::kDone) return false;
   double sx = 0, sy = 0;
   for (int i = 0; i < m; ++i) sx += x[i] = std::max(0.0, p_.value_num(i));
   for (int j = 0; j < n; ++j) sy += y[j] = std::max(0.0, q_.value_num(m + j));

@@ -12,6 +12,7 @@
 #include "nashgrid/core/error.h"
 #include "nashgrid/equilibrium/bimatrix.h"
 #include "nashgrid/equilibrium/lemke_howson.h"
+#include "nashgrid/equilibrium/nfg_io.h"
 #include "nashgrid/equilibrium/stage_solver.h"
 #include "nashgrid/equilibrium/verify.h"
 
@@ -101,6 +102,59 @@ RC_GTEST_PROP(LemkeHowsonRobustness, OnePlayerScaledByTinyOrHugeFactor, ()) {
     const auto e = lemke_howson(g, k);
     RC_ASSERT(verifies_per_player(g, e.strategies));
     RC_ASSERT(stage_solver_verifies(g, k));
+  }
+}
+
+// A 6x5 game found by fuzzing near-ties (payoffs 0, 1, 2 moved by 1e-15..2e-9): from label 0
+// the floating-point path revisits a basis pair and cycles. It used to run into the limit of
+// 200,000 pivots (~10 ms a call, per state and sweep of value iteration) before falling back;
+// cycle detection now ends it within mu + 2L pivots, and the exact path gives an equilibrium.
+TEST(LemkeHowsonTermination, DoublePathCycleIsDetectedAndSolvedExactly) {
+  const auto nfg = read_nfg(std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/lh_double_cycle.nfg");
+  const auto exact = to_bimatrix(nfg);
+  Bimatrix<double> g(exact.rows, exact.cols);
+  for (std::size_t k = 0; k < g.a.size(); ++k) {
+    g.a[k] = exact.a[k].get_d();
+    g.b[k] = exact.b[k].get_d();
+  }
+  LemkeHowsonWorkspace ws;
+  std::vector<double> x(g.rows), y(g.cols);
+  EXPECT_FALSE(ws.solve(g.a, g.b, g.rows, g.cols, 0, x, y));
+  EXPECT_EQ(ws.last_status(), LemkeHowsonWorkspace::Status::kCycle);
+  EXPECT_LT(ws.last_pivots(), 200);
+  for (int k = 0; k < g.rows + g.cols; ++k) {
+    SCOPED_TRACE(k);
+    ws.solve(g.a, g.b, g.rows, g.cols, k, x, y);
+    EXPECT_LE(ws.last_pivots(), 50L * (g.rows + g.cols) * (g.rows + g.cols));
+    const auto e = lemke_howson(g, k);
+    EXPECT_TRUE(verifies_per_player(g, e.strategies));
+    EXPECT_TRUE(stage_solver_verifies(g, k));
+    // The exact path on the exact game reaches an equilibrium of it (checked exactly).
+    const auto s = lemke_howson_exact_strategies(exact, k);
+    EXPECT_TRUE(is_nash(nfg, s));
+  }
+}
+
+// Near-ties at the scale of the double engine's tolerance (1e-11 of the payoff range): every
+// double path ends within its limit (a cycle or the limit sends it to the exact method), and
+// the stage solver's answer verifies.
+RC_GTEST_PROP(LemkeHowsonTermination, NearTiesEndWithinThePivotLimit, ()) {
+  const int m = *rc::gen::inRange(2, 8), n = *rc::gen::inRange(2, 8);
+  const int values = *rc::gen::inRange(2, 5);
+  Bimatrix<double> g(m, n);
+  for (auto* v : {&g.a, &g.b})
+    for (double& x : *v)
+      x = *rc::gen::inRange(0, values) +
+          *rc::gen::element(0.0, 1e-13, 1e-12, 3e-12, 1e-11, 1e-10, 1e-9, 1e-15) * *rc::gen::inRange(-2, 3);
+  // Each player's payoff range at least 1: the verifier's sum-to-one check is relative to it.
+  g.a[0] = g.b[0] = values;
+  LemkeHowsonWorkspace ws;
+  std::vector<double> x(m), y(n);
+  for (int k = 0; k < m + n; ++k) {
+    ws.solve(g.a, g.b, m, n, k, x, y);
+    RC_ASSERT(ws.last_pivots() <= 50L * (m + n) * (m + n));
+    const auto verified = stage_solver_verifies(g, k);
+    if (!verified) RC_FAIL(std::string("label ") + std::to_string(k) + ": " + verified.message());
   }
 }
 

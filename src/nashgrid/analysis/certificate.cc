@@ -187,6 +187,38 @@ Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, 
   return best;
 }
 
+std::string decimal_upper_bound(const Rational& x) {
+  if (sgn(x) <= 0) return "0";
+  // The exponent e with 10^e <= x < 10^(e+1), from the double, then made exact.
+  int e = static_cast<int>(std::floor(std::log10(x.get_d())));
+  auto pow10 = [](int k) {
+    mpz_class p;
+    mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(std::abs(k)));
+    return k >= 0 ? Rational(p) : Rational(mpz_class(1), p);
+  };
+  while (pow10(e) > x) --e;
+  while (pow10(e + 1) <= x) ++e;
+  const Rational unit = pow10(e - 1);  // two significant digits
+  const Rational ratio = x / unit;
+  mpz_class m;
+  mpz_cdiv_q(m.get_mpz_t(), ratio.get_num_mpz_t(), ratio.get_den_mpz_t());
+  if (m == 100) {
+    m = 10;
+    ++e;
+  }
+  const std::string digits = m.get_str();
+  return digits.substr(0, 1) + "." + digits.substr(1) + "e" + std::to_string(e);
+}
+
+std::string Certificate::worst_deviation(const StochasticGame& game) const {
+  if (worst_state < 0) return "no state";
+  char gain[64];
+  std::snprintf(gain, sizeof gain, "%.3g", max_gain.get_d());
+  return game.player_names()[worst_player] + " gains " + gain + " by playing " +
+         game.action_names()[game.legal_actions(worst_state, worst_player)[worst_action]] +
+         " once in state " + game.state_label(worst_state);
+}
+
 std::string Certificate::summary(const StochasticGame& game) const {
   switch (status) {
     case Status::kExact:
@@ -205,7 +237,9 @@ std::string Certificate::summary(const StochasticGame& game) const {
       std::snprintf(eps, sizeof eps, "%.3g", epsilon.get_d());
       return head +
              "; a rational approximation of the profile is an exact epsilon-equilibrium, epsilon = " + eps +
-             " (checked in rational arithmetic)";
+             " (checked in rational arithmetic); the largest one-shot gain: " + worst_deviation(game) +
+             "; so no deviation gains more than " + decimal_upper_bound(epsilon) +
+             " (an exact bound on max gain / (1 - discount))";
     }
     case Status::kUnchecked:
       return "not certified: " + unchecked_reason;

@@ -39,9 +39,15 @@ struct Certificate {
   std::string unchecked_reason;  // for kUnchecked
   bool certified() const { return status == Status::kExact || status == Status::kApproximate; }
   std::string summary(const StochasticGame& game) const;  // one sentence
+  // "robot 1 gains 3.2e-12 by playing Up once in state 3,4" (where max_gain is attained).
+  std::string worst_deviation(const StochasticGame& game) const;
 
   explicit Certificate(const StochasticGame& g) : policy(g) {}
 };
+
+// The smallest decimal with two significant digits that is >= x, written "3.2e-11" (exact:
+// x <= the number written); "0" for x <= 0.
+std::string decimal_upper_bound(const Rational& x);
 
 // Checks an exact profile as it is.
 Certificate certify_exact(const StochasticGame& game, const ExactPolicy& policy);

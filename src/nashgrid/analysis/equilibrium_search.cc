@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 
 namespace nashgrid {
 
@@ -74,27 +75,60 @@ std::string on_path_key(const StochasticGame& game, const ExactPolicy& policy) {
 
 std::vector<FoundEquilibrium> find_equilibria(const StochasticGame& game,
                                               const std::vector<SelectionRule>& rules,
-                                              const NashValueIterationOptions& base) {
+                                              const NashValueIterationOptions& base,
+                                              const std::function<void(const SelectionRule&)>& before_rule,
+                                              const KnownRuleResult* known) {
+  using Outcome = NashValueIterationResult::Outcome;
   std::vector<FoundEquilibrium> out;
   std::map<std::string, std::size_t> index;
   for (const SelectionRule& rule : rules) {
-    NashValueIterationOptions opt = base;
-    opt.selection = rule;
-    auto r = nash_value_iteration(game, opt);
-    Certificate c = certify(game, r.policy);
-    std::string key = on_path_key(game, c.policy);
-    auto it = index.find(key);
-    if (it != index.end()) {
-      out[it->second].rules.push_back(rule.name());
-      continue;
+    if (before_rule) before_rule(rule);
+    std::optional<NashValueIterationResult> solved;
+    const NashValueIterationResult* r = nullptr;
+    std::optional<Certificate> certified;
+    const Certificate* c = nullptr;
+    if (known && known->vi && known->certificate && known->rule == rule.name()) {
+      r = known->vi;
+      c = known->certificate;
+    } else {
+      NashValueIterationOptions opt = base;
+      opt.selection = rule;
+      solved.emplace(nash_value_iteration(game, opt));
+      r = &*solved;
+    }
+    const std::string outcome_text = r->describe(game);
+    if (!c) {
+      if (r->outcome == Outcome::kOscillating || r->outcome == Outcome::kStopped) {
+        // No fixed point to certify: whatever the last sweep held is not a candidate.
+        certified.emplace(game);
+        certified->policy = rationalize(game, r->policy);
+        certified->status = Certificate::Status::kUnchecked;
+        certified->unchecked_reason = "Nash value iteration under " + rule.name() + ": " + outcome_text;
+        certified->values.assign(static_cast<std::size_t>(game.num_states()) * game.num_players(),
+                                 Rational(0));
+        certified->state_ok.assign(game.num_states(), 0);
+      } else {
+        certified.emplace(certify(game, r->policy));
+      }
+      c = &*certified;
+    }
+    if (r->converged) {
+      std::string key = on_path_key(game, c->policy);
+      auto it = index.find(key);
+      if (it != index.end()) {
+        out[it->second].rules.push_back(rule.name());
+        continue;
+      }
+      index.emplace(key, out.size());
     }
     FoundEquilibrium f(game);
     f.rules.push_back(rule.name());
-    f.policy = r.policy;
-    f.certificate = std::move(c);
-    f.converged = r.converged;
-    f.iterations = r.iterations;
-    index.emplace(key, out.size());
+    f.policy = r->policy;
+    f.certificate = *c;
+    f.converged = r->converged;
+    f.iterations = r->iterations;
+    f.outcome = r->outcome;
+    f.outcome_text = outcome_text;
     out.push_back(std::move(f));
   }
   return out;

@@ -4,6 +4,7 @@
 // Sec. 5) show grid game 2 has three; which one a learner reaches depends on such rules.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,11 @@ struct FoundEquilibrium {
   Certificate certificate;         // exact policy and values
   bool converged = false;
   int iterations = 0;
+  // How Nash value iteration ended under this rule (NashValueIterationResult::describe). A rule
+  // that did not converge is never merged with another: the entry reports that rule alone, and
+  // one that oscillated is not certified (its certificate is kUnchecked, the reason this text).
+  NashValueIterationResult::Outcome outcome = NashValueIterationResult::Outcome::kConverged;
+  std::string outcome_text;
   FoundEquilibrium(const StochasticGame& g) : policy(g), certificate(g) {}
 };
 
@@ -28,9 +34,19 @@ std::vector<SelectionRule> default_selection_rules(const StochasticGame& game);
 
 // Distinct results in order of first appearance. Two results are the same equilibrium when
 // their exact strategies agree on every state reachable from the start (what is played).
-std::vector<FoundEquilibrium> find_equilibria(const StochasticGame& game,
-                                              const std::vector<SelectionRule>& rules,
-                                              const NashValueIterationOptions& base = {});
+// A rule already solved and certified (the command's own rule): reused, not solved again.
+struct KnownRuleResult {
+  std::string rule;  // SelectionRule::name()
+  const NashValueIterationResult* vi = nullptr;
+  const Certificate* certificate = nullptr;
+};
+
+// `before_rule` is called as each rule starts (for progress lines).
+std::vector<FoundEquilibrium> find_equilibria(
+    const StochasticGame& game, const std::vector<SelectionRule>& rules,
+    const NashValueIterationOptions& base = {},
+    const std::function<void(const SelectionRule&)>& before_rule = {},
+    const KnownRuleResult* known = nullptr);
 
 // States reachable from `from` when the exact profile is played (from included).
 std::vector<StateId> reachable_states(const StochasticGame& game, const ExactPolicy& policy, StateId from);

@@ -1,14 +1,46 @@
 #include "nashgrid/analysis/nash_value_iteration.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 
 #include "nashgrid/core/error.h"
 
 namespace nashgrid {
+namespace {
 
-double nash_value_iteration_sweep(const StochasticGame& game, StageSolver& solver, std::vector<double>& q,
-                                  std::vector<double>& values, StationaryPolicy& policy) {
+std::uint64_t mix64(std::uint64_t x) {
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  x ^= x >> 31;
+  return x;
+}
+
+// Which actions each player's selected strategy in s uses: the identity of the selected
+// stage equilibrium, up to the (continuous) probabilities.
+std::uint64_t support_code(std::span<const double> strategies, const StochasticGame& game, StateId s) {
+  std::uint64_t code = 0x51ed27f3a1c4b9d5ULL;
+  std::size_t k = 0;
+  for (int p = 0; p < game.num_players(); ++p) {
+    std::uint64_t bits = 0;
+    const int m = game.num_actions(s, p);
+    for (int a = 0; a < m; ++a, ++k)
+      if (strategies[k] > 1e-9) bits |= std::uint64_t{1} << (a % 64);
+    code = mix64(code ^ (bits + static_cast<std::uint64_t>(p) * 0x9e3779b97f4a7c15ULL));
+  }
+  return code;
+}
+
+// Solves the stage games of all non-terminal states in order (Gauss-Seidel). With `codes`,
+// also keeps codes[s] = support_code of the state's selection, xor-ing every change of
+// mix64(s ^ code) into `hash` and noting the sweep in last_change[s].
+double sweep_states(const StochasticGame& game, StageSolver& solver, std::vector<double>& q,
+                    std::vector<double>& values, StationaryPolicy& policy, std::vector<std::uint64_t>* codes,
+                    std::vector<int>* last_change, std::uint64_t* hash, int sweep) {
   const int n = game.num_players();
   const double beta = game.discount();
   std::vector<int> num_actions(n);
@@ -40,28 +72,157 @@ double nash_value_iteration_sweep(const StochasticGame& game, StageSolver& solve
       change = std::max(change, std::abs(v[p] - vs[p]));
       vs[p] = v[p];
     }
+    if (codes) {
+      const std::uint64_t c = support_code(policy.state_strategies(s), game, s);
+      std::uint64_t& old = (*codes)[s];
+      if (c != old) {
+        const auto key = static_cast<std::uint64_t>(s) * 0x2545f4914f6cdd1dULL;
+        *hash ^= mix64(key ^ old) ^ mix64(key ^ c);
+        old = c;
+        (*last_change)[s] = sweep;
+      }
+    }
   }
   return change;
 }
 
+// Oscillation: the sweep hashes of the last L + p sweeps repeat with period p >= 2 (not
+// constant), L = max(4p, 100), and the largest value change of the last period is at least
+// half that of the period L sweeps before. A converging run with a fixed or slowly settling
+// selection shrinks its changes by at least beta per sweep (Gauss-Seidel on a fixed profile
+// is a beta-contraction), i.e. by 0.37 over 100 sweeps at beta 0.99, so it is not flagged.
+class OscillationDetector {
+ public:
+  static constexpr int kMaxPeriod = 64;
+  static constexpr int kRing = 512;  // > max window L + p + 1 = 4 * 64 + 64 + 1
+
+  void add(int sweep, std::uint64_t hash, double residual) {
+    hash_[sweep % kRing] = hash;
+    residual_[sweep % kRing] = residual;
+  }
+  // Returns the period of a cycle without progress ending at `sweep`, or 0.
+  int check(int sweep) const {
+    if (sweep < 2 || h(sweep) == h(sweep - 1)) return 0;
+    for (int p = 2; p <= kMaxPeriod; ++p) {
+      const int L = window(p);
+      if (sweep - L - p < 1) break;
+      if (h(sweep) != h(sweep - p)) continue;
+      bool periodic = true;
+      for (int i = 1; i < L && periodic; ++i) periodic = h(sweep - i) == h(sweep - i - p);
+      if (!periodic) continue;
+      double recent = 0, before = 0;
+      for (int i = 0; i < p; ++i) {
+        recent = std::max(recent, r(sweep - i));
+        before = std::max(before, r(sweep - L - i));
+      }
+      if (recent >= 0.5 * before) return p;
+    }
+    return 0;
+  }
+  static int window(int p) { return std::max(4 * p, 100); }
+
+ private:
+  std::uint64_t h(int k) const { return hash_[k % kRing]; }
+  double r(int k) const { return residual_[k % kRing]; }
+  std::array<std::uint64_t, kRing> hash_{};
+  std::array<double, kRing> residual_{};
+};
+
+}  // namespace
+
+int sweep_budget(double discount, double tolerance) {
+  if (!(discount > 0) || !(tolerance > 0) || tolerance >= 1) return 1000;
+  if (discount >= 1) return 1000000;
+  const double k = std::ceil(std::log(tolerance) / std::log(discount));
+  return static_cast<int>(std::min(2 * k + 1000, 1e9));
+}
+
+double nash_value_iteration_sweep(const StochasticGame& game, StageSolver& solver, std::vector<double>& q,
+                                  std::vector<double>& values, StationaryPolicy& policy) {
+  return sweep_states(game, solver, q, values, policy, nullptr, nullptr, nullptr, 0);
+}
+
 NashValueIterationResult nash_value_iteration(const StochasticGame& game,
                                               const NashValueIterationOptions& options) {
+  using Outcome = NashValueIterationResult::Outcome;
   const int n = game.num_players();
   NashValueIterationResult r(game);
   r.q.assign(game.total_joint_actions() * n, 0.0);
   r.values.assign(static_cast<std::size_t>(game.num_states()) * n, 0.0);
+  r.budget =
+      options.max_iterations > 0 ? options.max_iterations : sweep_budget(game.discount(), options.tolerance);
   StageSolver solver(options.selection);
-  for (r.iterations = 1; r.iterations <= options.max_iterations; ++r.iterations) {
-    r.residual = nash_value_iteration_sweep(game, solver, r.q, r.values, r.policy);
+  std::vector<std::uint64_t> codes;
+  std::vector<int> last_change;
+  std::uint64_t hash = 0;
+  auto detector = std::make_unique<OscillationDetector>();
+  if (options.detect_oscillation) {
+    codes.assign(game.num_states(), 0);
+    last_change.assign(game.num_states(), 0);
+  }
+  r.outcome = Outcome::kBudget;
+  for (r.iterations = 1; r.iterations <= r.budget; ++r.iterations) {
+    r.residual =
+        options.detect_oscillation
+            ? sweep_states(game, solver, r.q, r.values, r.policy, &codes, &last_change, &hash, r.iterations)
+            : sweep_states(game, solver, r.q, r.values, r.policy, nullptr, nullptr, nullptr, 0);
     double scale = 1;
     for (double x : r.values) scale = std::max(scale, std::abs(x));
     if (r.residual <= options.tolerance * scale) {
       r.converged = true;
+      r.outcome = Outcome::kConverged;
       break;
     }
+    if (options.on_sweep && !options.on_sweep({r.iterations, r.residual, r.budget})) {
+      r.outcome = Outcome::kStopped;
+      break;
+    }
+    if (options.detect_oscillation) {
+      detector->add(r.iterations, hash, r.residual);
+      if (int p = detector->check(r.iterations)) {
+        r.outcome = Outcome::kOscillating;
+        r.period = p;
+        const int since = r.iterations - OscillationDetector::window(p) - p;
+        for (StateId s = 0; s < game.num_states(); ++s)
+          if (!game.is_terminal(s) && last_change[s] > since) r.oscillating_states.push_back(s);
+        break;
+      }
+    }
   }
-  if (!r.converged) r.iterations = options.max_iterations;
+  if (r.iterations > r.budget) r.iterations = r.budget;
   return r;
+}
+
+namespace {
+std::string g3(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+}  // namespace
+
+std::string NashValueIterationResult::describe(const StochasticGame& game) const {
+  switch (outcome) {
+    case Outcome::kConverged:
+      return "converged after " + std::to_string(iterations) + " sweeps (residual " + g3(residual) + ")";
+    case Outcome::kOscillating: {
+      std::string where;
+      const std::size_t shown = std::min<std::size_t>(oscillating_states.size(), 12);
+      for (std::size_t k = 0; k < shown; ++k) where += " " + game.state_label(oscillating_states[k]);
+      if (shown < oscillating_states.size()) where += " ...";
+      return "no stationary point after " + std::to_string(iterations) +
+             " sweeps: the selected stage equilibria cycle with period " + std::to_string(period) +
+             " without progress of the values (residual " + g3(residual) + "); they switch in " +
+             std::to_string(oscillating_states.size()) +
+             (oscillating_states.size() == 1 ? " state:" : " states:") + where;
+    }
+    case Outcome::kBudget:
+      return "no fixed point within the budget of " + std::to_string(budget) + " sweeps (residual " +
+             g3(residual) + ")";
+    case Outcome::kStopped:
+      break;
+  }
+  return "stopped after " + std::to_string(iterations) + " sweeps (residual " + g3(residual) + ")";
 }
 
 }  // namespace nashgrid

@@ -2,8 +2,17 @@
 // games", JMLR 4, Sec. 3; the paper's eq. 3): Q^i(s,a) = r^i(s,a) + beta sum_s' p(s'|s,a)
 // v^i(s'), v(s') the value of the stage equilibrium of Q(s') that a named selection rule
 // picks, iterated (Gauss-Seidel, states in order) to a fixed point.
+//
+// Unlike value iteration for one player, the map is not a contraction: the selected stage
+// equilibrium may jump as Q changes, and a rule can cycle between equilibria forever. Every
+// run therefore ends: at a fixed point (the largest value change within the tolerance), when
+// the selected stage equilibria repeat a cycle of period >= 2 while the values make no
+// progress (oscillation: the states that switch are reported), or at a sweep budget.
 #pragma once
 
+#include <cstdint>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "nashgrid/analysis/stationary_policy.h"
@@ -12,19 +21,49 @@
 
 namespace nashgrid {
 
+// What a run reports after each sweep (for progress lines); see NashValueIterationOptions.
+struct NashValueIterationProgress {
+  int sweep = 0;
+  double residual = 0;
+  int budget = 0;
+};
+
 struct NashValueIterationOptions {
   SelectionRule selection;
   double tolerance = 1e-13;  // on the largest change of a value, relative to max(1, |v|)
-  int max_iterations = 1000000;
+  // Sweep budget; 0: sweep_budget(discount, tolerance).
+  int max_iterations = 0;
+  // Stop at a cycle of the selected stage equilibria without progress of the values.
+  bool detect_oscillation = true;
+  // Called after every sweep; returning false stops the run (NashValueIterationResult::kStopped).
+  std::function<bool(const NashValueIterationProgress&)> on_sweep;
 };
 
+// The default budget: enough sweeps for a contraction of modulus beta to shrink an error of
+// the value scale below the tolerance, twice over, plus 1000 for the values to spread from
+// the terminal states: 2 ceil(ln(tol) / ln(beta)) + 1000 (6,956 at beta 0.99, tol 1e-13).
+int sweep_budget(double discount, double tolerance);
+
 struct NashValueIterationResult {
+  enum class Outcome {
+    kConverged,    // a fixed point within the tolerance
+    kOscillating,  // the selected stage equilibria cycle without progress of the values
+    kBudget,       // the sweep budget ran out
+    kStopped,      // on_sweep asked to stop
+  };
   std::vector<double> q;       // q[(game.joint_offset(s) + joint) * n + player]
   std::vector<double> values;  // values[s * n + player], 0 at terminal states
   StationaryPolicy policy;     // the chosen stage equilibrium in every state
   int iterations = 0;          // sweeps over all states
   double residual = 0;         // largest value change in the last sweep
   bool converged = false;
+  Outcome outcome = Outcome::kBudget;
+  int budget = 0;                           // the sweep budget this run had
+  int period = 0;                           // kOscillating: the cycle's length in sweeps
+  std::vector<StateId> oscillating_states;  // kOscillating: where the selected support switches
+  // One sentence: "converged after K sweeps", "no stationary point after K sweeps; oscillates
+  // (period P) in N states: 3,4 5,2 ...", "no fixed point within the budget of K sweeps ...".
+  std::string describe(const StochasticGame& game) const;
   explicit NashValueIterationResult(const StochasticGame& g) : policy(g) {}
 };
 

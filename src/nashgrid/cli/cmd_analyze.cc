@@ -3,7 +3,18 @@
 // equilibria, the path and the values at the chosen states (text or JSON); with
 // --compare-paper, our exact values beside the paper's published ones. The rendering is
 // report/analysis_output.
+//
+// Every run ends: each selection rule stops at a fixed point, at an oscillation of its
+// selected stage equilibria, or at its sweep budget (exit code 3 when some rule did not reach
+// a fixed point; the output is still written). The multi-rule search (--search) runs by
+// default only on small games; --selection RULE alone analyzes that rule only.
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
 #include <memory>
 
 #include "nashgrid/cli/command.h"
@@ -15,6 +26,9 @@
 namespace nashgrid::cli {
 namespace {
 
+// The default search (every rule: a solve and a certificate each) only up to this many states.
+constexpr StateId kDefaultSearchStates = 20000;
+
 struct Options {
   ScenarioArgs scenario;
   std::vector<std::string> states;
@@ -24,6 +38,48 @@ struct Options {
   std::string format = "text";
   bool compare = false;
   std::string output;
+  bool search = false, no_search = false;
+  int max_iterations = 0;
+  bool quiet = false;
+};
+
+// One line on stderr, redrawn at most 5 times a second, once the run is older than 2 s and
+// only when stderr is a terminal: rule, sweep / budget, residual, states per second, elapsed.
+class SweepProgress {
+ public:
+  SweepProgress(bool enabled, StateId states) : enabled_(enabled), states_(states) {}
+  ~SweepProgress() { clear(); }
+  void start_rule(const std::string& rule) {
+    rule_ = rule;
+    rule_start_ = Clock::now();
+  }
+  bool operator()(const NashValueIterationProgress& p) {
+    if (!enabled_) return true;
+    const auto now = Clock::now();
+    if (now - start_ < std::chrono::seconds(2) || now - last_ < std::chrono::milliseconds(200)) return true;
+    last_ = now;
+    const double rule_secs = std::chrono::duration<double>(now - rule_start_).count();
+    const double secs = std::chrono::duration<double>(now - start_).count();
+    std::fprintf(
+        stderr, "\r\033[Kanalyze: rule %s, sweep %d/%d, residual %.3g, %.3g states/s, %.0f s", rule_.c_str(),
+        p.sweep, p.budget, p.residual,
+        rule_secs > 0 ? static_cast<double>(p.sweep) * static_cast<double>(states_) / rule_secs : 0.0, secs);
+    std::fflush(stderr);
+    drawn_ = true;
+    return true;
+  }
+  void clear() {
+    if (drawn_) std::fputs("\r\033[K", stderr);
+    drawn_ = false;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool enabled_;
+  StateId states_;
+  std::string rule_;
+  Clock::time_point start_ = Clock::now(), last_ = start_, rule_start_ = start_;
+  bool drawn_ = false;
 };
 
 const bool registered = register_command(40, "analyze", [](CLI::App& app) {
@@ -34,9 +90,21 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
   cmd->add_option("--state", o->states, "a state as the robots' cell labels, robot 1 first (8,5); repeatable")
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_flag("--all-states", o->all_states, "show every non-terminal state");
-  cmd->add_option("--selection", o->selection,
-                  "stage-equilibrium selection rule: first[:K], welfare, maxmin, own:P, random:SEED")
+  auto* selection =
+      cmd->add_option("--selection", o->selection,
+                      "stage-equilibrium selection rule: first[:K], welfare, maxmin, own:P, random:SEED; "
+                      "given alone, only this rule is analyzed")
+          ->capture_default_str();
+  auto* search =
+      cmd->add_flag("--search", o->search,
+                    "also run every selection rule and list the distinct equilibria (default: only "
+                    "when --selection is not given and the game has at most 20000 states)");
+  cmd->add_flag("--no-search", o->no_search, "never run the multi-rule search")->excludes(search);
+  cmd->add_option("--max-iterations", o->max_iterations,
+                  "sweep budget of each rule (0: 2 ceil(ln(1e-13) / ln(discount)) + 1000)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  cmd->add_flag("-q,--quiet", o->quiet, "no progress line on stderr");
   cmd->add_flag("--exact", o->exact, "JSON numbers as exact \"n/d\" strings, each with a _decimal copy");
   cmd->add_option("--format", o->format, "text or json")
       ->check(CLI::IsMember({"text", "json"}))
@@ -44,11 +112,15 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
   cmd->add_flag("--compare-paper", o->compare,
                 "show the paper's published values beside ours (paper-1, paper-2)");
   cmd->add_option("-o,--output", o->output, "write to this file (atomically) instead of stdout");
-  cmd->callback([o] {
+  cmd->callback([o, selection] {
     SelectionRule rule = SelectionRule::parse(o->selection);
     StochasticGame g = compile_from_args(o->scenario);
+    SweepProgress progress(!o->quiet && isatty(STDERR_FILENO) == 1, g.num_states());
     NashValueIterationOptions vo;
     vo.selection = rule;
+    vo.max_iterations = o->max_iterations;
+    vo.on_sweep = [&progress](const NashValueIterationProgress& p) { return progress(p); };
+    progress.start_rule(rule.name());
     NashValueIterationResult vi = nash_value_iteration(g, vo);
     Certificate cert = certify(g, vi.policy);
     AnalysisReport a;
@@ -70,11 +142,44 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
       if (std::find(a.states.begin(), a.states.end(), *s) == a.states.end()) a.states.push_back(*s);
     }
     if (a.states.empty()) a.states.push_back(g.start_state());
-    // Every selection rule costs a full solve and certificate: only for games of moderate size.
-    if (g.num_states() <= 200000) a.found = find_equilibria(g, default_selection_rules(g));
+    // Every selection rule costs a full solve and certificate: by default only for small games.
+    const auto rules = default_selection_rules(g);
+    bool run_search = o->search;
+    if (o->no_search)
+      a.search_note = "Selection-rule search: off (--no-search; --search runs all " +
+                      std::to_string(rules.size()) + " rules)";
+    else if (!o->search && selection->count() > 0)
+      a.search_note = "Selection-rule search: off (--selection " + rule.name() +
+                      " alone; --search runs all " + std::to_string(rules.size()) + " rules)";
+    else if (!o->search && g.num_states() > kDefaultSearchStates)
+      a.search_note = "Selection-rule search: off (the game has " + std::to_string(g.num_states()) +
+                      " states, more than " + std::to_string(kDefaultSearchStates) + "; --search runs all " +
+                      std::to_string(rules.size()) + " rules)";
+    else
+      run_search = true;
+    if (run_search) {
+      KnownRuleResult known{rule.name(), &vi, &cert};
+      a.found = find_equilibria(
+          g, rules, vo, [&progress](const SelectionRule& r) { progress.start_rule(r.name()); }, &known);
+    }
+    progress.clear();
     if (o->compare)
       a.comparisons = compare_with_paper(o->scenario.scenario, parse_overrides(o->scenario.sets), g, cert);
     emit(o->format == "json" ? analysis_json(a, o->exact) : analysis_text(a), o->output);
+    // Some rule found no fixed point: the output says which and how; the exit code says so too.
+    std::vector<std::string> failed;
+    if (!vi.converged) failed.push_back("rule " + rule.name() + ": " + vi.describe(g));
+    for (const auto& f : a.found)
+      if (!f.converged && f.rules.front() != rule.name())
+        failed.push_back("rule " + f.rules.front() + ": " + f.outcome_text);
+    if (!failed.empty()) {
+      for (const auto& line : failed) std::cerr << "nashgrid: analyze: " << line << "\n";
+      std::cerr << "nashgrid: analyze: " << failed.size() << " selection rule"
+                << (failed.size() == 1 ? "" : "s")
+                << " reached no fixed point (exit code 3); --max-iterations raises the budget\n";
+      std::cout.flush();
+      std::exit(3);
+    }
   });
 });
 

@@ -166,6 +166,7 @@ std::string render_json_impl(const AnalysisReport& a, const NumberStyle& ns) {
   root["converged"] = a.vi->converged;
   root["iterations"] = a.vi->iterations;
   root["residual"] = a.vi->residual;
+  if (!a.vi->converged) root["not_converged"] = a.vi->describe(g);
   root["nash_conv"] = a.nc.total;
   json states = json::array();
   for (StateId s : a.states) states.push_back(state_json(a, s, ns));
@@ -181,6 +182,7 @@ std::string render_json_impl(const AnalysisReport& a, const NumberStyle& ns) {
     fo["certificate"] = status_name(f.certificate.status);
     fo["certified"] = f.certificate.certified();
     fo["converged"] = f.converged;
+    if (!f.converged) fo["not_converged"] = f.outcome_text;
     fo["start_play"] = describe_strategies(g, g.start_state(), [&] {
       std::vector<std::vector<Rational>> st;
       for (int p = 0; p < n; ++p) {
@@ -192,6 +194,7 @@ std::string render_json_impl(const AnalysisReport& a, const NumberStyle& ns) {
     found.push_back(fo);
   }
   root["equilibria_found"] = found;
+  if (!a.search_note.empty()) root["search"] = a.search_note;
   if (!a.comparisons.empty()) {
     json cmp = json::array();
     for (const auto& c : a.comparisons)
@@ -256,6 +259,7 @@ std::string render_text_impl(const AnalysisReport& a) {
   std::string out = fmt::format(
       "{}: Nash value iteration, selection rule {} ({} after {} sweeps, residual {:.3g})\n", a.scenario,
       a.selection, a.vi->converged ? "converged" : "NOT converged", a.vi->iterations, a.vi->residual);
+  if (!a.vi->converged) out += "Nash value iteration: " + a.vi->describe(g) + "\n";
   out += "Certificate: " + a.cert->summary(g) + "\n";
   out += "Start state " + g.state_label(g.start_state()) + ": ";
   for (int p = 0; p < n; ++p)
@@ -332,6 +336,10 @@ std::string render_text_impl(const AnalysisReport& a) {
         }(),
         a.found.size());
     for (const auto& f : a.found) {
+      if (!f.converged) {
+        out += "  rule " + f.rules.front() + ": " + f.outcome_text + "\n";
+        continue;
+      }
       out += "  start values ";
       for (int p = 0; p < n; ++p)
         out += (p ? ", " : "") +
@@ -341,6 +349,7 @@ std::string render_text_impl(const AnalysisReport& a) {
       out += "\n";
     }
   }
+  if (!a.search_note.empty()) out += "\n" + a.search_note + "\n";
   if (!a.comparisons.empty()) {
     out +=
         "\nCompared with the paper's published values (data/paper_published.json; ! marks a difference):\n";

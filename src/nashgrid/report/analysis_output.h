@@ -29,6 +29,7 @@ struct AnalysisReport {
   std::vector<FoundEquilibrium> found;
   std::vector<PaperComparison> comparisons;
   std::string selection;
+  std::string search_note;  // when the multi-rule search did not run: why (one line)
 };
 
 std::string analysis_text(const AnalysisReport& a);

@@ -1,0 +1,15 @@
+# Issue 9's open room: two robots in an empty 5x5 square, starting in the two bottom
+# corners (a, b), each going to the opposite top corner (A, B); goal 100, collision -1,
+# discount 0.99, every other rule at its default. A POGEMA map string, inline.
+name: room-5x5
+description: "Two robots cross an open 5x5 room diagonally"
+topology:
+  type: square
+  pogema: |
+    B...A
+    .....
+    .....
+    .....
+    a...b
+rewards: {goal: 100, collision: -1}
+discount: 0.99

@@ -18,9 +18,8 @@ namespace {
 using Outcome = NashValueIterationResult::Outcome;
 
 StochasticGame room(int size) {
-  const std::string path =
-      std::string(NASHGRID_SOURCE_DIR) + "/tests/data/scenarios/room-" + std::to_string(size) + "x" +
-      std::to_string(size) + ".yaml";
+  const std::string path = std::string(NASHGRID_SOURCE_DIR) + "/tests/data/scenarios/room-" +
+                           std::to_string(size) + "x" + std::to_string(size) + ".yaml";
   return compile(load_scenario(path));
 }
 
@@ -45,7 +44,8 @@ TEST(NashValueIteration, OscillationOfTheSelectionIsDetectedAndReported) {
   ASSERT_FALSE(r.oscillating_states.empty());
   for (StateId s : r.oscillating_states) EXPECT_FALSE(g.is_terminal(s));
   const std::string text = r.describe(g);
-  EXPECT_NE(text.find("no stationary point after " + std::to_string(r.iterations) + " sweeps"), std::string::npos)
+  EXPECT_NE(text.find("no stationary point after " + std::to_string(r.iterations) + " sweeps"),
+            std::string::npos)
       << text;
   EXPECT_NE(text.find(g.state_label(r.oscillating_states[0])), std::string::npos) << text;
   // Without the detector the same run sweeps on to its budget.

@@ -125,7 +125,7 @@ endfunction()
 
 nashgrid_layer(core DEPS PkgConfig::GMPXX)
 nashgrid_layer(equilibrium DEPS nashgrid_core PRIVATE_DEPS PkgConfig::CLP ${NASHGRID_CLP_EXTRA}
-               INTERNAL mask_map.h vertex_search.h)
+               INTERNAL lex_dictionary.h mask_map.h polytope_form.h lemke_howson_workspace.h vertex_search.h)
 nashgrid_layer(topology DEPS nashgrid_core)
 nashgrid_layer(scenario DEPS nashgrid_topology PRIVATE_DEPS ${NASHGRID_YAML_CPP})
 # The built-in scenarios are scenarios/*.yaml, embedded into the scenario library at build time.

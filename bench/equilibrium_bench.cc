@@ -11,6 +11,7 @@
 #include "nashgrid/core/random.h"
 #include "nashgrid/equilibrium/bimatrix.h"
 #include "nashgrid/equilibrium/lemke_howson.h"
+#include "nashgrid/equilibrium/lemke_howson_workspace.h"
 #include "nashgrid/equilibrium/linear_programs.h"
 #include "nashgrid/equilibrium/lrsnash_io.h"
 #include "nashgrid/equilibrium/stage_solver.h"

@@ -17,7 +17,7 @@ cmake --build "$tmp/build" >/dev/null
 "$tmp/build/consumer"
 "$tmp/build/solve_four_ways" >/dev/null
 # What is not part of the public interface is not installed.
-for internal in analysis/test_games.h report/reproduction_context.h equilibrium/mask_map.h equilibrium/vertex_search.h; do
+for internal in analysis/test_games.h report/reproduction_context.h equilibrium/lex_dictionary.h equilibrium/mask_map.h equilibrium/polytope_form.h equilibrium/lemke_howson_workspace.h equilibrium/vertex_search.h; do
   if [ -e "$tmp/prefix/include/nashgrid/$internal" ]; then echo "installed an internal header: $internal" >&2; exit 1; fi
 done
 test -x "$tmp/prefix/bin/nashgrid"

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "nashgrid/core/error.h"
+#include "nashgrid/equilibrium/lemke_howson_workspace.h"
 #include "nashgrid/equilibrium/polytope_form.h"
 #include "nashgrid/equilibrium/verify.h"
 

@@ -12,6 +12,7 @@
 #include "nashgrid/core/error.h"
 #include "nashgrid/equilibrium/bimatrix.h"
 #include "nashgrid/equilibrium/lemke_howson.h"
+#include "nashgrid/equilibrium/lemke_howson_workspace.h"
 #include "nashgrid/equilibrium/nfg_io.h"
 #include "nashgrid/equilibrium/stage_solver.h"
 #include "nashgrid/equilibrium/verify.h"

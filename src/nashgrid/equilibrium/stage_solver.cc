@@ -6,6 +6,7 @@
 #include "nashgrid/core/error.h"
 #include "nashgrid/equilibrium/bimatrix.h"
 #include "nashgrid/equilibrium/lemke_howson.h"
+#include "nashgrid/equilibrium/lemke_howson_workspace.h"
 #include "nashgrid/equilibrium/nplayer_support.h"
 #include "nashgrid/equilibrium/pure.h"
 #include "nashgrid/equilibrium/selection.h"

@@ -48,6 +48,11 @@ TEST(TrainCommand, WritesItsFourFiles) {
   for (auto& x : j["greedy"][0]) sum += x.get<double>();
   EXPECT_NEAR(sum, 1, 1e-12);
   EXPECT_TRUE(j["nash_conv"]["total"].is_number());
+  // The config line is for people: decimals, not the checkpoint's hex floats.
+  const std::string config = j["config"];
+  EXPECT_EQ(config.find("0x"), std::string::npos) << config;
+  EXPECT_NE(config.find(" q_init=0 "), std::string::npos) << config;
+  EXPECT_NE(config.find(" exploit_prob=0.5 "), std::string::npos) << config;
   EXPECT_NE(read_file(d / "stdout").find("nashq: 20000 steps"), std::string::npos);
   fs::remove_all(d);
 }

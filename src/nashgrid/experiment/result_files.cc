@@ -123,7 +123,7 @@ std::string summary_json(const StochasticGame& game, const TrainingResult& r, co
   const auto completed = completed_episodes(r);
   j["mean_path_length"] = completed.count ? json(completed.mean_length) : json(nullptr);
   j["truncated_episodes"] = static_cast<std::int64_t>(r.episodes.size()) - completed.count;
-  j["config"] = r.config.describe();
+  j["config"] = r.config.describe(/*bit_exact=*/false);
   return j.dump(2) + "\n";
 }
 

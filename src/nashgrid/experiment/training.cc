@@ -1,5 +1,7 @@
 #include "nashgrid/experiment/training.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -79,12 +81,15 @@ ExactReference exact_reference(const StochasticGame& game, const SelectionRule& 
   return ref;
 }
 
-std::string TrainingConfig::describe() const {
+std::string TrainingConfig::describe(bool bit_exact) const {
+  // Hex floats for the checkpoint's fingerprint (bit-exact, never re-rounded); the shortest
+  // decimal that reads back to the same double for people (summary.json).
+  auto num = [bit_exact](double v) { return bit_exact ? hex(v) : fmt::format("{}", v); };
   std::string d = "algo=" + algorithm_name(learner.algorithm) + " alpha=" + learner.alpha.name() +
-                  " q_init=" + hex(learner.q_init) + " selection=" + learner.selection.name() +
-                  " wolf=" + hex(learner.wolf_delta_win) + "," + hex(learner.wolf_delta_lose) +
+                  " q_init=" + num(learner.q_init) + " selection=" + learner.selection.name() +
+                  " wolf=" + num(learner.wolf_delta_win) + "," + num(learner.wolf_delta_lose) +
                   " steps=" + std::to_string(steps) + " episodes=" + std::to_string(episodes) +
-                  " exploit_prob=" + hex(exploit_prob) + " seed=" + std::to_string(seed) +
+                  " exploit_prob=" + num(exploit_prob) + " seed=" + std::to_string(seed) +
                   " max_episode_steps=" + std::to_string(max_episode_steps) +
                   " metrics_every=" + std::to_string(metrics_every);
   return d;

@@ -66,8 +66,10 @@ struct TrainingConfig {
   // Keep the whole learned Q table in the result (for q.json).
   bool keep_tables = true;
 
-  // Every setting that influences the run, as text (checkpoints refuse another run's file).
-  std::string describe() const;
+  // Every setting that influences the run, as text (checkpoints refuse another run's file),
+  // on one line. bit_exact: doubles as hex floats (what checkpoints compare);
+  // otherwise as the shortest decimals that read back to the same doubles (for people).
+  std::string describe(bool bit_exact = true) const;
 };
 
 struct EpisodeRecord {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "nashgrid/analysis/best_response.h"
@@ -124,6 +125,53 @@ TEST(Sweep, LocatesTheContestThresholdExactly) {
   EXPECT_NEAR(t.value, 1.0 / 102, 1e-9);
   EXPECT_EQ(t.after, "(Go, Go)");
   for (const auto& pt : res.points) EXPECT_TRUE(pt.certified);
+}
+
+TEST(Sweep, RepeatedStateSetOfTheContestChangesExactlyAtOneOver102) {
+  // With the state's own value the one the joint action gives: (Go, Wait) is worth (100, 50),
+  // and robot 2's Go then pays 150 p + (1 - 2p) 99/100 * 50 = 99/2 + 51 p, more than 50 iff
+  // p > 1/102 (robot 1's Wait pays -1 + 99 < 100). (Go, Go) is worth R = 150 p / (1 - 99/100
+  // (1 - 2p)) to each, at least Wait's 50 iff p >= 1/102. So below 1/102 the set is {(Go,
+  // Wait), (Wait, Go)}, above it {(Go, Go)}, and at 1/102 all three hold with a tie.
+  SweepOptions o;
+  o.param = "p";
+  o.from = Rational(1, 200);
+  o.to = Rational(1, 20);
+  o.step = Rational(1, 200);
+  auto res = sweep([](const Rational& p) { return contest_game(p, Rational(99, 100)); }, o);
+  ASSERT_EQ(res.points.size(), 10u);
+  const std::vector<std::string> low{"(Go, Wait)", "(Wait, Go)"}, high{"(Go, Go)"};
+  EXPECT_EQ(res.points.front().repeated_supports[0], low);
+  EXPECT_EQ(res.points.back().repeated_supports[0], high);
+  ASSERT_EQ(res.repeated_thresholds.size(), 1u);
+  const auto& t = res.repeated_thresholds[0];
+  ASSERT_TRUE(t.exact.has_value()) << t.change;
+  EXPECT_EQ(*t.exact, Rational(1, 102));
+  EXPECT_EQ(t.appeared, high);
+  EXPECT_EQ(t.vanished, low);
+  // The first point's (Go, Wait) is worth exactly (100, 50).
+  EXPECT_NE(res.points.front().repeated_equilibria[0][0].find("worth 100, 50"), std::string::npos)
+      << res.points.front().repeated_equilibria[0][0];
+}
+
+TEST(Sweep, TableSetHoldsTheSelectedEquilibriumAndChangesWhereItDoes) {
+  // The set of extreme stage equilibria of the exact table always holds the selected pure
+  // profile, so where the selected support changes (at 1/102, see above) the set changes too,
+  // and the same knife edge is found exactly.
+  SweepOptions o;
+  o.param = "p";
+  o.from = Rational(1, 200);
+  o.to = Rational(1, 20);
+  o.step = Rational(1, 200);
+  auto res = sweep([](const Rational& p) { return contest_game(p, Rational(99, 100)); }, o);
+  for (const auto& pt : res.points) {
+    const auto& sup = pt.stage_supports[0];
+    EXPECT_NE(std::find(sup.begin(), sup.end(), pt.support[0]), sup.end()) << pt.support[0];
+    EXPECT_EQ(pt.stage_equilibria[0].size(), sup.size());
+  }
+  bool at = false;
+  for (const auto& t : res.set_thresholds) at = at || (t.exact && *t.exact == Rational(1, 102));
+  EXPECT_TRUE(at) << (res.set_thresholds.empty() ? "no change found" : res.set_thresholds[0].change);
 }
 
 TEST(Sweep, DiscountThresholdIsFoundFromAGridThatMissesIt) {

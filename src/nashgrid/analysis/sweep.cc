@@ -1,12 +1,16 @@
 #include "nashgrid/analysis/sweep.h"
 
 #include <algorithm>
+#include <iterator>
 
 #include "nashgrid/analysis/certificate.h"
+#include "nashgrid/analysis/equilibrium_search.h"
 #include "nashgrid/analysis/nash_value_iteration.h"
 #include "nashgrid/analysis/policy_evaluation.h"
 #include "nashgrid/analysis/stage_table.h"
 #include "nashgrid/core/error.h"
+#include "nashgrid/equilibrium/bimatrix.h"
+#include "nashgrid/equilibrium/vertex_enumeration.h"
 
 namespace nashgrid {
 
@@ -22,10 +26,140 @@ std::vector<Rational> sweep_grid(const Rational& from, const Rational& to, const
 
 namespace {
 
+// The extreme stage equilibria of the exact Nash Q table at one state.
+struct StageSet {
+  std::vector<std::string> described, supports;
+  std::string key;    // the sorted support patterns: what a change of the set is
+  std::string knife;  // the same with each equilibrium's best-response sets: ties show here
+};
+
+std::string joined_sorted(std::vector<std::string> parts) {
+  std::sort(parts.begin(), parts.end());
+  std::string out;
+  for (const auto& p : parts) out += (out.empty() ? "" : " | ") + p;
+  return out;
+}
+
+StageSet stage_set(const StochasticGame& game, const std::vector<Rational>& values, StateId s) {
+  StageSet out;
+  const std::size_t n = static_cast<std::size_t>(game.num_players());
+  if (n != 2 || game.is_terminal(s) || values.size() != static_cast<std::size_t>(game.num_states()) * n)
+    return out;
+  const auto q = state_q_exact(game, s, values);
+  const int R = game.num_actions(s, 0), C = game.num_actions(s, 1);
+  Bimatrix<Rational> bm(R, C);
+  for (int i = 0; i < R; ++i)
+    for (int j = 0; j < C; ++j) {
+      bm.A(i, j) = q[(static_cast<std::size_t>(i) * C + j) * 2];
+      bm.B(i, j) = q[(static_cast<std::size_t>(i) * C + j) * 2 + 1];
+    }
+  std::vector<std::string> knives;
+  for (const auto& e : extreme_equilibria(bm)) {
+    out.described.push_back(describe_strategies(game, s, e.strategies));
+    std::vector<std::vector<double>> positive(2);
+    for (int p = 0; p < 2; ++p)
+      for (const auto& x : e.strategies[p]) positive[p].push_back(sgn(x) > 0 ? 1.0 : 0.0);
+    out.supports.push_back(describe_support(game, s, positive, 0.5));
+    // Each player's best responses to the other's strategy, exactly.
+    std::vector<std::vector<double>> best(2);
+    for (int p = 0; p < 2; ++p) {
+      const int own = p == 0 ? R : C, other = p == 0 ? C : R;
+      std::vector<Rational> pay(own);
+      for (int a = 0; a < own; ++a)
+        for (int b = 0; b < other; ++b) pay[a] += e.strategies[1 - p][b] * (p == 0 ? bm.A(a, b) : bm.B(b, a));
+      const Rational top = *std::max_element(pay.begin(), pay.end());
+      for (int a = 0; a < own; ++a) best[p].push_back(pay[a] == top ? 1.0 : 0.0);
+    }
+    knives.push_back(out.supports.back() + " best " + describe_support(game, s, best, 0.5));
+  }
+  out.key = joined_sorted(out.supports);
+  out.knife = joined_sorted(knives);
+  return out;
+}
+
+// The pure joint actions at s that are equilibria of s's stage game when s's own value is the
+// one they give (s repeats after a collision or a failed move), every other state's value held
+// at the profile's. When play from s's successors never returns to s except through s itself,
+// Q(s; v) is affine in v(s) with slope beta P(stay | joint): v(s) = Q0(joint) / (1 - slope).
+// Otherwise each joint action's profile is evaluated exactly as a whole.
+StageSet repeated_set(const StochasticGame& game, const ExactPolicy& base,
+                      const std::vector<Rational>& values, StateId s) {
+  StageSet out;
+  const int n = game.num_players();
+  if (n != 2 || game.is_terminal(s) || values.size() != static_cast<std::size_t>(game.num_states()) * n)
+    return out;
+  const int J = game.num_joint_actions(s);
+  bool returns = false;
+  for (int j = 0; j < J && !returns; ++j)
+    for (const Transition& tr : game.transitions(s, j))
+      if (tr.next != s && !game.is_terminal(tr.next))
+        for (StateId r : reachable_states(game, base, tr.next)) returns = returns || r == s;
+  std::vector<Rational> v0 = values, v1 = values;
+  for (int p = 0; p < n; ++p) {
+    v0[static_cast<std::size_t>(s) * n + p] = 0;
+    v1[static_cast<std::size_t>(s) * n + p] = 1;
+  }
+  const auto q0 = state_q_exact(game, s, v0), q1 = state_q_exact(game, s, v1);
+  std::vector<std::string> knives;
+  for (int j = 0; j < J; ++j) {
+    const auto local = game.local_actions(s, j);
+    std::vector<Rational> q;
+    ExactPolicy pi = base;
+    for (int p = 0; p < n; ++p) {
+      auto st = pi.strategy(s, p);
+      for (int a = 0; a < static_cast<int>(st.size()); ++a) st[a] = a == local[p] ? 1 : 0;
+    }
+    if (!returns) {
+      const Rational slope = q1[static_cast<std::size_t>(j) * n] - q0[static_cast<std::size_t>(j) * n];
+      if (slope >= 1) continue;  // never leaves s and pays nothing discounted: no fixed point
+      std::vector<Rational> vs = values;
+      for (int p = 0; p < n; ++p)
+        vs[static_cast<std::size_t>(s) * n + p] = q0[static_cast<std::size_t>(j) * n + p] / (1 - slope);
+      q = state_q_exact(game, s, vs);
+    } else {
+      q = state_q_exact(game, s, evaluate_policy_exact(game, pi));
+    }
+    std::string status;
+    bool equilibrium = true;
+    for (int p = 0; p < n; ++p) {
+      const Rational mine = q[static_cast<std::size_t>(j) * n + p];
+      // Which deviations tie with the held action: one more tie marks an edge of the set.
+      std::string ties = "/";
+      for (int a = 0; a < game.num_actions(s, p); ++a) {
+        if (a == local[p]) continue;
+        auto dev = local;
+        dev[p] = a;
+        const Rational gain = q[static_cast<std::size_t>(game.joint_index(s, dev)) * n + p] - mine;
+        if (sgn(gain) > 0) equilibrium = false;
+        if (sgn(gain) == 0) ties += std::to_string(a) + ",";
+      }
+      status += ties;
+    }
+    if (!equilibrium) continue;
+    std::vector<std::vector<Rational>> pure(2);
+    std::vector<std::vector<double>> positive(2);
+    for (int p = 0; p < n; ++p)
+      for (int a = 0; a < game.num_actions(s, p); ++a) {
+        pure[p].push_back(a == local[p] ? 1 : 0);
+        positive[p].push_back(a == local[p] ? 1.0 : 0.0);
+      }
+    out.described.push_back(describe_strategies(game, s, pure) + " worth " +
+                            to_string(q[static_cast<std::size_t>(j) * n]) + ", " +
+                            to_string(q[static_cast<std::size_t>(j) * n + 1]));
+    out.supports.push_back(describe_support(game, s, positive, 0.5));
+    knives.push_back(out.supports.back() + " " + status);
+  }
+  out.key = joined_sorted(out.supports);
+  out.knife = joined_sorted(knives);
+  return out;
+}
+
 struct Evaluated {
   SweepPoint point;
   StationaryPolicy policy;
   std::vector<StateId> states;
+  std::vector<StageSet> sets;      // per listed state: of the exact Nash Q table
+  std::vector<StageSet> repeated;  // per listed state: pure, with the state's own value
 };
 
 std::vector<StateId> resolve_states(const StochasticGame& game, const std::vector<std::string>& labels) {
@@ -47,7 +181,7 @@ Evaluated evaluate(const std::function<StochasticGame(const Rational&)>& make_ga
   vio.max_iterations = 200000;
   auto r = nash_value_iteration(game, vio);
   Certificate c = certify(game, r.policy);
-  Evaluated e{SweepPoint{}, r.policy, resolve_states(game, o.states)};
+  Evaluated e{SweepPoint{}, r.policy, resolve_states(game, o.states), {}, {}};
   e.point.value = value;
   e.point.certified = c.certified();
   const int n = game.num_players();
@@ -67,6 +201,12 @@ Evaluated evaluate(const std::function<StochasticGame(const Rational&)>& make_ga
     std::vector<double> v;
     for (int p = 0; p < n; ++p) v.push_back(r.values[static_cast<std::size_t>(s) * n + p]);
     e.point.state_values.push_back(v);
+    e.sets.push_back(stage_set(game, c.values, s));
+    e.point.stage_equilibria.push_back(e.sets.back().described);
+    e.point.stage_supports.push_back(e.sets.back().supports);
+    e.repeated.push_back(repeated_set(game, c.policy, c.values, s));
+    e.point.repeated_equilibria.push_back(e.repeated.back().described);
+    e.point.repeated_supports.push_back(e.repeated.back().supports);
   }
   return e;
 }
@@ -83,6 +223,83 @@ bool exact_with_tie(const StochasticGame& game, const StationaryPolicy& policy, 
       if (sgn(st[a]) == 0 && sgn(gains[a]) == 0) return true;
   }
   return false;
+}
+
+std::vector<std::string> minus(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  std::vector<std::string> x = a, y = b, out;
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  std::set_difference(x.begin(), x.end(), y.begin(), y.end(), std::back_inserter(out));
+  return out;
+}
+
+std::string listed(const std::vector<std::string>& v) {
+  std::string out;
+  for (std::size_t k = 0; k < v.size(); ++k) out += (k == 0 ? "" : k + 1 == v.size() ? " and " : ", ") + v[k];
+  return out;
+}
+
+// Between neighbouring grid points whose sets differ, bisection (exact rational midpoints)
+// finds where the set leaves the left one; the search then goes on from there to the right
+// point, so that several changes between two grid points are all found (up to 8).
+void locate_set_changes(const std::function<StochasticGame(const Rational&)>& make_game,
+                        const SweepOptions& o, const std::vector<Evaluated>& evals, bool repeated,
+                        std::vector<SetThreshold>& found) {
+  auto set_of = [repeated](const Evaluated& e, std::size_t k) -> const StageSet& {
+    return repeated ? e.repeated[k] : e.sets[k];
+  };
+  const Rational tol = rational_from_double(o.locate_tolerance);
+  for (std::size_t k = 0; k < (evals.empty() ? 0 : evals[0].states.size()); ++k) {
+    for (std::size_t i = 0; i + 1 < evals.size(); ++i) {
+      const StageSet& right = set_of(evals[i + 1], k);
+      Rational lo = evals[i].point.value;
+      StageSet lo_set = set_of(evals[i], k);
+      for (int changes = 0; lo_set.key != right.key && changes < 8; ++changes) {
+        Rational a = lo, b = evals[i + 1].point.value;
+        StageSet a_set = lo_set, b_set = right;
+        while (b - a > tol) {
+          Rational mid = (a + b) / 2;
+          Evaluated e = evaluate(make_game, o, mid);
+          if (set_of(e, k).key == lo_set.key) {
+            a = mid;
+            a_set = set_of(e, k);
+          } else {
+            b = mid;
+            b_set = set_of(e, k);
+          }
+        }
+        SetThreshold t;
+        t.param = o.param;
+        t.state = make_game(a).state_label(evals[i].states[k]);
+        t.appeared = minus(b_set.supports, a_set.supports);
+        t.vanished = minus(a_set.supports, b_set.supports);
+        t.value = Rational((a + b) / 2).get_d();
+        Rational cand = simplest_rational_between(a, b);
+        try {
+          Evaluated e = evaluate(make_game, o, cand);
+          if (set_of(e, k).knife != a_set.knife && set_of(e, k).knife != b_set.knife) {
+            t.exact = cand;
+            t.value = cand.get_d();
+          }
+        } catch (const Error&) {
+          // The candidate is outside what the scenario accepts: leave the threshold inexact.
+        }
+        std::string where = t.exact ? to_string(*t.exact) : std::to_string(t.value);
+        std::string what;
+        if (!t.appeared.empty()) what += "gain " + listed(t.appeared);
+        if (!t.vanished.empty())
+          what += (what.empty() ? "" : " and ") + std::string("lose ") + listed(t.vanished);
+        if (what.empty()) what = "change";
+        t.change = "at state " + t.state + ", as " + o.param + " rises past " + where + ", the " +
+                   (repeated ? "pure stage equilibria with the state's own value as the unknown "
+                             : "stage equilibria of the exact Nash Q table ") +
+                   what;
+        found.push_back(std::move(t));
+        lo = b;
+        lo_set = b_set;
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -139,14 +356,13 @@ SweepResult sweep(const std::function<StochasticGame(const Rational&)>& make_gam
       out.thresholds.push_back(std::move(t));
     }
   }
+  locate_set_changes(make_game, o, evals, false, out.set_thresholds);
+  locate_set_changes(make_game, o, evals, true, out.repeated_thresholds);
   return out;
 }
 
-namespace {
-
-// Each player's largest exact one-shot deviation gain at s when `actions` are played there.
-std::vector<Rational> forced_gains(const StochasticGame& game, const SelectionRule& rule,
-                                   const std::string& label, const std::vector<std::string>& actions) {
+ForcedPlay forced_play(const StochasticGame& game, const SelectionRule& rule, const std::string& label,
+                       const std::vector<std::string>& actions) {
   auto sid = game.find_state_by_label(label);
   if (!sid) throw InputError({"", 0, 0, "--play"}, "no state " + label + " in this scenario");
   const StateId s = *sid;
@@ -171,12 +387,20 @@ std::vector<Rational> forced_gains(const StochasticGame& game, const SelectionRu
     for (int a = 0; a < static_cast<int>(st.size()); ++a) st[a] = a == chosen ? 1 : 0;
   }
   auto values = evaluate_policy_exact(game, pi);
-  std::vector<Rational> best(n);
+  ForcedPlay out;
   for (int p = 0; p < n; ++p) {
     auto gains = deviation_gains(game, pi, values, s, p);
-    best[p] = *std::max_element(gains.begin(), gains.end());  // >= 0: the forced action gains 0
+    out.gains.push_back(*std::max_element(gains.begin(), gains.end()));  // >= 0: the held action gains 0
+    out.values.push_back(values[static_cast<std::size_t>(s) * n + p]);
   }
-  return best;
+  return out;
+}
+
+namespace {
+// Each player's largest exact one-shot deviation gain at s when `actions` are played there.
+std::vector<Rational> forced_gains(const StochasticGame& game, const SelectionRule& rule,
+                                   const std::string& label, const std::vector<std::string>& actions) {
+  return forced_play(game, rule, label, actions).gains;
 }
 
 }  // namespace

@@ -125,6 +125,71 @@ TEST(AnalyzeCommand, ComparePaperListsDifferences) {
   EXPECT_TRUE(any);
 }
 
+TEST(AnalyzeCommand, ComparePaperSaysEachReasonOnce) {
+  // Text: one block per reason. JSON: the findings partition the rows of compare_paper.
+  CommandResult t = run("analyze paper-1 --compare-paper");
+  ASSERT_EQ(t.code, 0) << t.out;
+  const std::string reason = "one discount step too many";
+  const auto first = t.out.find(reason);
+  ASSERT_NE(first, std::string::npos) << t.out;
+  EXPECT_EQ(t.out.find(reason, first + 1), std::string::npos) << t.out;
+  CommandResult r = run("analyze paper-1 --compare-paper --format json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  const auto& rows = j["compare_paper"];
+  std::vector<int> seen(rows.size(), 0);
+  for (const auto& f : j["compare_paper_findings"])
+    for (const auto& k : f["entries"]) {
+      ++seen.at(k.get<std::size_t>());
+      EXPECT_EQ(rows[k.get<std::size_t>()]["reason"], f["reason"]);
+      EXPECT_EQ(rows[k.get<std::size_t>()]["differs"], f["differs"]);
+    }
+  for (int c : seen) EXPECT_EQ(c, 1);
+}
+
+TEST(AnalyzeCommand, ComparePaperShowsRobot2sComputedQThresholdBesideThePublishedOne) {
+  // Robot 2's condition with (NE, N) held at (5,4) changes sign at q = 1/101 (see
+  // PlayConditionOfTheQContestIsOneOver101 below); the row gives it beside the published bound
+  // and, where they differ, robot 2's exact value and deviation gain at the published bound.
+  CommandResult r = run("analyze paper-2 --compare-paper --format json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  int rows = 0;
+  for (const auto& c : j["compare_paper"]) {
+    const std::string what = c["what"];
+    if (what.find("held]") == std::string::npos || what.find("robot 2") == std::string::npos) continue;
+    ++rows;
+    EXPECT_EQ(c["state"], "5,4");
+    EXPECT_NE(c["ours"].get<std::string>().find("q >= 1/101"), std::string::npos) << c.dump();
+    EXPECT_NE(c["ours"].get<std::string>().find("robot 2"), std::string::npos) << c.dump();
+    EXPECT_FALSE(c["reason"].get<std::string>().empty());
+    if (c["differs"].get<bool>()) {
+      EXPECT_NE(c["reason"].get<std::string>().find("value is"), std::string::npos) << c.dump();
+    }
+  }
+  EXPECT_EQ(rows, 1);
+}
+
+TEST(SweepCommand, ReportsTheRepeatedStateEquilibriumOfSmallQAt54) {
+  // At (5,4) with its own value as the unknown, (NE, NW) -- robot 1 takes the goal, robot 2
+  // steps aside -- is worth (100, 50); robot 2's N instead pays 100 q + (1 - q) 99/100 * 50,
+  // more than 50 iff q > 1/101. So (NE, NW) is in the set below 1/101 and leaves it there.
+  CommandResult r = run("sweep paper-2 --param q=0.001:0.051:0.01 --state 5,4 --format json");
+  ASSERT_EQ(r.code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  const auto& first = j["points"][0]["equilibria"][0]["repeated_state_equilibria"];
+  bool ne_nw = false;
+  for (const auto& e : first) ne_nw = ne_nw || e.get<std::string>().rfind("(NE, NW) worth 100, 50", 0) == 0;
+  EXPECT_TRUE(ne_nw) << first.dump();
+  bool at = false;
+  for (const auto& t : j["repeated_set_thresholds"]) {
+    bool gone = false;
+    for (const auto& v : t["vanished"]) gone = gone || v == "(NE, NW)";
+    at = at || (gone && t["exact"] == "1/101");
+  }
+  EXPECT_TRUE(at) << j["repeated_set_thresholds"].dump();
+}
+
 TEST(SweepCommand, FindsThePThresholdOfPaper2Exactly) {
   // (NE, NW) in (5,6) is an equilibrium iff its value R = 150 p / (1 - 99/100 (1 - 2p)) is at
   // least 50 (what moving aside pays): 150 p >= 1/2 + 99 p  <=>  p >= 1/102.

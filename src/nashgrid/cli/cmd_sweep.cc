@@ -1,7 +1,8 @@
 // `nashgrid sweep NAME|FILE --param NAME=FROM:TO:STEP`: solves the scenario at every value of
 // one parameter (a scenario parameter such as p or q, or the discount) and reports the
 // equilibrium values, the equilibrium at the listed states, and the parameter values where
-// that equilibrium changes (located to 1e-9; exact where rational).
+// that equilibrium changes (located to 1e-9; exact where rational); and, at each listed state,
+// the whole set of stage equilibria of the exact Nash Q table and where that set changes.
 #include <fmt/format.h>
 
 #include <memory>
@@ -65,6 +66,54 @@ ParamSpec parse_param(const std::string& text) {
 }
 
 json number_pair(const Rational& q) { return json(nearest_double(q)); }
+
+// One set of equilibria at each listed state over runs of grid points where it stays the
+// same, then where it changes.
+std::string sets_text(const SweepResult& res, const std::vector<std::string>& labels,
+                      const std::string& param, bool repeated) {
+  std::string out;
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    out += "\n" +
+           std::string(repeated ? "Pure stage equilibria with the state's own value as the unknown at "
+                                : "Stage equilibria of the exact Nash Q table at ") +
+           labels[k] + (repeated ? " (the other states' values held):\n" : " (every extreme one):\n");
+    auto sup = [&](std::size_t i) -> const std::vector<std::string>& {
+      return repeated ? res.points[i].repeated_supports[k] : res.points[i].stage_supports[k];
+    };
+    for (std::size_t i = 0; i < res.points.size();) {
+      std::size_t j = i;
+      while (j + 1 < res.points.size() && sup(j + 1) == sup(i)) ++j;
+      std::string set;
+      for (const auto& x : sup(i)) set += (set.empty() ? "" : ", ") + x;
+      out += fmt::format("  {} = {}{} ({} point{}): {}\n", param, to_string(res.points[i].value),
+                         j > i ? " .. " + to_string(res.points[j].value) : "", j - i + 1, j > i ? "s" : "",
+                         set.empty() ? "none" : set);
+      i = j + 1;
+    }
+  }
+  const auto& th = repeated ? res.repeated_thresholds : res.set_thresholds;
+  out +=
+      "Where that set changes (located to 1e-9; exact where the simplest rational in the bracket is the "
+      "knife edge):\n";
+  if (th.empty()) out += "  nowhere in the range\n";
+  for (const auto& t : th)
+    out += fmt::format("  {} = {}{}: {}\n", t.param, t.exact ? to_string(*t.exact) + " = " : "",
+                       fmt::format("{:.12g}", t.value), t.change);
+  return out;
+}
+
+json set_thresholds_json(const std::vector<SetThreshold>& v) {
+  json st = json::array();
+  for (const auto& t : v)
+    st.push_back({{"param", t.param},
+                  {"value", t.value},
+                  {"exact", t.exact ? json(to_string(*t.exact)) : json(nullptr)},
+                  {"state", t.state},
+                  {"appeared", t.appeared},
+                  {"vanished", t.vanished},
+                  {"change", t.change}});
+  return st;
+}
 
 const bool registered = register_command(41, "sweep", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep",
@@ -162,7 +211,10 @@ const bool registered = register_command(41, "sweep", [](CLI::App& app) {
           eqs.push_back({{"state", labels[k]},
                          {"equilibrium", p.equilibrium[k]},
                          {"support", p.support[k]},
-                         {"values", p.state_values[k]}});
+                         {"values", p.state_values[k]},
+                         {"stage_equilibria", p.stage_equilibria[k]},
+                         {"stage_supports", p.stage_supports[k]},
+                         {"repeated_state_equilibria", p.repeated_equilibria[k]}});
         po["equilibria"] = eqs;
         po["certified"] = p.certified;
         points.push_back(po);
@@ -178,6 +230,8 @@ const bool registered = register_command(41, "sweep", [](CLI::App& app) {
                       {"after", t.after},
                       {"change", t.change}});
       root["thresholds"] = th;
+      root["stage_set_thresholds"] = set_thresholds_json(res.set_thresholds);
+      root["repeated_set_thresholds"] = set_thresholds_json(res.repeated_thresholds);
       if (!o->play.empty()) {
         json pt = json::array();
         for (const auto& t : play_th)
@@ -210,6 +264,8 @@ const bool registered = register_command(41, "sweep", [](CLI::App& app) {
       for (const auto& t : res.thresholds)
         out += fmt::format("  {} = {}{}: {}\n", t.param, t.exact ? to_string(*t.exact) + " = " : "",
                            fmt::format("{:.12g}", t.value), t.change);
+      out += sets_text(res, labels, ps.name, false);
+      out += sets_text(res, labels, ps.name, true);
       if (!o->play.empty()) {
         out += "\nConditions for " + o->play + " (that play held fixed, the rest as solved):\n";
         if (play_th.empty()) out += "  no robot's best deviation changes sign in the range\n";

@@ -202,6 +202,14 @@ std::string render_json_impl(const AnalysisReport& a, const NumberStyle& ns) {
                      {"differs", c.differs},
                      {"reason", c.reason}});
     root["compare_paper"] = cmp;
+    // Each reason once, with the entries (indices into compare_paper) it explains.
+    json findings = json::array();
+    for (const auto& f : group_by_reason(a.comparisons)) {
+      json idx = json::array();
+      for (const auto* e : f.entries) idx.push_back(e - a.comparisons.data());
+      findings.push_back({{"reason", f.reason}, {"differs", f.differs}, {"entries", idx}});
+    }
+    root["compare_paper_findings"] = findings;
   }
   return root.dump(2) + "\n";
 }
@@ -343,10 +351,9 @@ std::string render_text_impl(const AnalysisReport& a) {
   }
   if (!a.comparisons.empty()) {
     out +=
-        "\nCompared with the paper's published values (data/paper_published.json; ! marks a difference):\n";
-    for (const auto& c : a.comparisons)
-      out += (c.differs ? "! " : "  ") + c.state + "  " + c.what + "\n      ours " + c.ours +
-             "   published " + c.published + "\n      " + c.reason + "\n";
+        "\nCompared with the paper's published values (data/paper_published.json; each reason once, with the "
+        "entries it explains; ! marks a difference):\n";
+    out += comparison_findings_text(a.comparisons);
   }
   return out;
 }

@@ -78,19 +78,30 @@ std::vector<const PaperComparison*> comparisons_at(const Solved& s, const std::s
   return out;
 }
 
+// One row per finding: the reason said once, then the entries it explains, their exact values
+// and the published ones listed in the same order.
 void comparison_table(ReproductionContext& ctx, const std::vector<const PaperComparison*>& rows,
                       const std::string& id, const std::string& caption) {
   if (rows.empty()) return;
   HtmlTable t;
   t.id = id;
-  t.caption = caption;
-  t.header = {"what", "state", "ours (exact)", "published", "verdict"};
-  for (const auto* c : rows) {
-    t.rows.push_back({{c->what},
-                      {c->state},
-                      {c->ours},
-                      {c->published},
-                      {c->differs ? "differs: " + c->reason : c->reason, c->differs}});
+  t.caption = caption + " (each reason once, with the entries it explains)";
+  t.header = {"verdict", "entries", "ours (exact)", "published"};
+  for (const auto& f : group_by_reason(rows)) {
+    std::vector<std::string> what, ours, published;
+    for (const auto* c : f.entries) {
+      what.push_back("(" + c->state + ") " + c->what);
+      ours.push_back(c->ours);
+      published.push_back(c->published);
+    }
+    const std::size_t k = f.entries.size();
+    const bool says_so = f.reason.rfind("differs", 0) == 0 || f.reason.rfind("robot ", 0) == 0;
+    const std::string lead = f.differs && !says_so ? (k == 1 ? "differs: " : "differ: ") : "";
+    std::string verdict = (k == 1 ? std::string() : fmt::format("all {} entries: ", k)) + lead + f.reason;
+    t.rows.push_back({{verdict, f.differs},
+                      {fmt::format("{}", fmt::join(what, "; "))},
+                      {fmt::format("{}", fmt::join(ours, "; "))},
+                      {fmt::format("{}", fmt::join(published, "; "))}});
   }
   ctx.html.table(t);
 }
@@ -267,6 +278,88 @@ void scenario_2_tables(ReproductionContext& ctx, const Solved& s2) {
   ctx.numbers["tables_2_4"] = j;
 }
 
+// The whole set of equilibria at the swept state, over runs of grid points where it stays the
+// same, and where it changes: what the selected equilibrium alone would hide. Two sets: every
+// extreme stage equilibrium of the exact Nash Q table (the selected continuation), and the
+// pure stage equilibria with the state's own value as the unknown (it can repeat).
+json stage_sets(ReproductionContext& ctx, const SweepResult& res, const std::string& param,
+                const std::string& state) {
+  json all = json::object();
+  for (bool repeated : {false, true}) {
+    auto sup = [&](std::size_t i) -> const std::vector<std::string>& {
+      return repeated ? res.points[i].repeated_supports[0] : res.points[i].stage_supports[0];
+    };
+    auto eqs = [&](std::size_t i) -> const std::vector<std::string>& {
+      return repeated ? res.points[i].repeated_equilibria[0] : res.points[i].stage_equilibria[0];
+    };
+    const std::string what =
+        repeated ? "Pure stage equilibria at (" + state +
+                       ") with its own value as the unknown (the other states' held)"
+                 : "Every extreme stage equilibrium of the exact Nash Q table at (" + state + ")";
+    HtmlTable t;
+    t.id = std::string(repeated ? "repeated-set-" : "stage-set-") + param;
+    t.caption = what + " as " + param + " varies (exactly, at the first point of each run)";
+    t.header = {param, "points", "equilibria (supports)", "exactly, at the first point"};
+    json runs = json::array();
+    for (std::size_t i = 0; i < res.points.size();) {
+      std::size_t j = i;
+      while (j + 1 < res.points.size() && sup(j + 1) == sup(i)) ++j;
+      std::string range =
+          to_string(res.points[i].value) + (j > i ? " .. " + to_string(res.points[j].value) : "");
+      t.rows.push_back({{range},
+                        {std::to_string(j - i + 1)},
+                        {sup(i).empty() ? std::string("none") : fmt::format("{}", fmt::join(sup(i), ", "))},
+                        {fmt::format("{}", fmt::join(eqs(i), "; "))}});
+      runs.push_back({{"from", to_string(res.points[i].value)},
+                      {"to", to_string(res.points[j].value)},
+                      {"supports", sup(i)},
+                      {"equilibria_at_from", eqs(i)}});
+      i = j + 1;
+    }
+    ctx.html.table(t);
+    json changes = json::array();
+    const auto& th = repeated ? res.repeated_thresholds : res.set_thresholds;
+    for (const auto& x : th) {
+      ctx.html.paragraph(fmt::format("{} = {}{}: {}.", x.param, fmt::format("{:.10g}", x.value),
+                                     x.exact ? " (exactly " + to_string(*x.exact) + ")" : "", x.change));
+      changes.push_back({{"value", x.value},
+                         {"exact", x.exact ? json(to_string(*x.exact)) : json(nullptr)},
+                         {"appeared", x.appeared},
+                         {"vanished", x.vanished},
+                         {"change", x.change}});
+    }
+    if (th.empty()) ctx.html.paragraph("This set does not change in the range.");
+    json j = {{"runs", runs}, {"changes", changes}};
+    // Equilibria at the low end of the range but not at the high end: those that exist only
+    // for small values of the parameter.
+    if (!res.points.empty()) {
+      const std::size_t last = res.points.size() - 1;
+      std::vector<std::string> small;
+      for (std::size_t k = 0; k < sup(0).size(); ++k)
+        if (std::find(sup(last).begin(), sup(last).end(), sup(0)[k]) == sup(last).end())
+          small.push_back(eqs(0)[k]);
+      if (!small.empty()) {
+        std::string below;
+        for (const auto& x : th)
+          if (!x.vanished.empty()) {
+            below = x.exact ? to_string(*x.exact) : fmt::format("{:.10g}", x.value);
+            break;
+          }
+        ctx.html.paragraph(
+            fmt::format("For small {} ({}) there {} at ({}) that the selected equilibrium does not show: {} "
+                        "(at {} = {}).",
+                        param, below.empty() ? "at the low end of the range" : "below " + below,
+                        small.size() == 1 ? std::string("is an equilibrium")
+                                          : fmt::format("are {} equilibria", small.size()),
+                        state, fmt::join(small, "; "), param, to_string(res.points[0].value)));
+      }
+      j["small_only"] = small;
+    }
+    all[repeated ? "repeated_state" : "table"] = j;
+  }
+  return all;
+}
+
 void thresholds(ReproductionContext& ctx, const Solved& s2) {
   ctx.html.begin_section("thresholds", "Scenario II: the thresholds on p and q (Sec. V-B)");
   ctx.html.paragraph(
@@ -319,11 +412,12 @@ void thresholds(ReproductionContext& ctx, const Solved& s2) {
                                      x.exact ? " (exactly " + to_string(*x.exact) + ")" : "", x.change));
     }
     if (res.thresholds.empty())
-      ctx.html.paragraph(fmt::format("No change of the equilibrium at ({}) for {} in [{}, {}].", state, param,
-                                     to_string(so.from), to_string(so.to)));
+      ctx.html.paragraph(fmt::format("No change of the selected equilibrium at ({}) for {} in [{}, {}].",
+                                     state, param, to_string(so.from), to_string(so.to)));
+    jt.push_back({{"param", param}, {"state", state}, {"thresholds", jth}});
+    jt.back()["stage_sets"] = stage_sets(ctx, res, param, state);
     ctx.figure(fig, "sweep_" + param,
                "Values at (" + state + ") of the certified equilibrium as " + param + " varies");
-    jt.push_back({{"param", param}, {"state", state}, {"thresholds", jth}});
   }
   ctx.numbers["thresholds"] = jt;
 }

@@ -73,6 +73,131 @@ std::string difference_reason(const Rational& ours, double published, double dec
          "certified exactly)";
 }
 
+std::vector<ComparisonFinding> group_by_reason(const std::vector<const PaperComparison*>& rows) {
+  std::vector<ComparisonFinding> out;
+  for (bool differs : {true, false})
+    for (const PaperComparison* r : rows) {
+      if (r->differs != differs) continue;
+      auto it = std::find_if(out.begin(), out.end(), [&](const ComparisonFinding& f) {
+        return f.differs == differs && f.reason == r->reason;
+      });
+      if (it == out.end()) {
+        out.push_back({r->reason, differs, {}});
+        it = out.end() - 1;
+      }
+      it->entries.push_back(r);
+    }
+  return out;
+}
+
+std::vector<ComparisonFinding> group_by_reason(const std::vector<PaperComparison>& rows) {
+  std::vector<const PaperComparison*> ptrs;
+  for (const auto& r : rows) ptrs.push_back(&r);
+  return group_by_reason(ptrs);
+}
+
+std::string comparison_findings_text(const std::vector<PaperComparison>& rows) {
+  std::string out;
+  for (const auto& f : group_by_reason(rows)) {
+    const bool says_so = f.reason.rfind("differs", 0) == 0 || f.reason.rfind("robot ", 0) == 0;
+    out += fmt::format("{} {} ({} {}):\n", f.differs ? "!" : " ",
+                       f.differs && !says_so ? "differs: " + f.reason : f.reason, f.entries.size(),
+                       f.entries.size() == 1 ? "entry" : "entries");
+    for (const auto* e : f.entries)
+      out +=
+          "      (" + e->state + ")  " + e->what + ": ours " + e->ours + ", published " + e->published + "\n";
+  }
+  return out;
+}
+
+namespace {
+
+// A hand condition of the paper ("B_2 >= 50 iff q >= 1/299"): with the given joint action held
+// at the state, where the player's best deviation starts or stops paying, computed exactly
+// over the sweep, beside the published bound; where they differ, what the player's value and
+// deviation gain are at the published bound.
+PaperComparison compare_play_threshold(const std::string& scenario, const ParamOverrides& overrides,
+                                       const json& th) {
+  const std::string where = std::string(kPublishedSource) + " " + scenario + ".play_thresholds";
+  const std::string param = th.at("param"), label = th.at("state");
+  const int player = th.at("player").get<int>() - 1;
+  std::vector<std::string> play;
+  for (const auto& a : th.at("play")) play.push_back(a.get<std::string>());
+  SweepOptions so;
+  so.param = param;
+  so.states = {label};
+  auto f = parse_rational(th.at("from").get<std::string>()),
+       t = parse_rational(th.at("to").get<std::string>()),
+       st = parse_rational(th.at("step").get<std::string>());
+  auto pub = parse_rational(th.at("published").get<std::string>());
+  if (!f || !t || !st || !pub) throw InputError({where, 0, 0, "from/to/step/published"}, "bad number");
+  so.from = *f;
+  so.to = *t;
+  so.step = *st;
+  auto make = [&](const Rational& x) {
+    ParamOverrides ov = overrides;
+    ov[param] = x;
+    return compile(load_scenario(scenario, ov));
+  };
+  std::string held = "(";
+  for (std::size_t k = 0; k < play.size(); ++k) held += (k ? ", " : "") + play[k];
+  held += ")";
+  const std::string robot = "robot " + std::to_string(player + 1);
+  PaperComparison cmp;
+  cmp.what = th.value("what", "condition") + " [" + param + " swept " + to_string(so.from) + ".." +
+             to_string(so.to) + ", " + held + " held]";
+  cmp.state = label;
+  cmp.published = param + " >= " + to_string(*pub);
+  bool match = false;
+  for (const auto& x : forced_play_thresholds(make, so, label, play)) {
+    if (x.player != player) continue;
+    cmp.ours += (cmp.ours.empty() ? "" : "; ") + param +
+                " >= " + (x.exact ? to_string(*x.exact) : fmt::format("{:.10g}", x.value)) + " (" + x.change +
+                ")";
+    if (x.exact && *x.exact == *pub) match = true;
+  }
+  // The player's value and best deviation gain at a parameter value, or nothing where the
+  // scenario does not accept it.
+  auto at = [&](const Rational& x) -> std::optional<std::pair<Rational, Rational>> {
+    try {
+      ForcedPlay fp = forced_play(make(x), so.selection, label, play);
+      return std::make_pair(fp.values[player], fp.gains[player]);
+    } catch (const InputError&) {
+      return std::nullopt;
+    }
+  };
+  const bool in_range = *pub >= so.from && *pub <= so.to;
+  if (cmp.ours.empty()) {
+    auto lo = at(so.from);
+    const bool gains = lo && sgn(lo->second) > 0;
+    cmp.ours = "no sign change in the range: " + robot + (gains ? " gains" : " does not gain") +
+               " by deviating at every " + param + " swept";
+    auto edge = in_range ? std::nullopt : at(*pub);
+    // The bound lies outside the range and is exactly the knife edge there: agreement.
+    if (edge && sgn(edge->second) == 0) {
+      match = true;
+      cmp.reason = "agrees: " + robot + "'s best deviation gains exactly 0 at " + param + " = " +
+                   to_string(*pub) + " (outside the range swept) and has one sign inside it";
+    }
+  }
+  cmp.differs = !match;
+  if (match && cmp.reason.empty()) cmp.reason = "agrees exactly";
+  if (!match) {
+    auto p = at(*pub);
+    cmp.reason = "the sign of " + robot +
+                 "'s best deviation gain changes where shown, not at the published " + param + " = " +
+                 to_string(*pub);
+    if (p)
+      cmp.reason += fmt::format(": there, with {} held, {}'s value is {} and its best deviation {}", held,
+                                robot, exact_text(p->first),
+                                sgn(p->second) > 0 ? "still gains " + exact_text(p->second)
+                                                   : "gains nothing (" + exact_text(p->second) + ")");
+  }
+  return cmp;
+}
+
+}  // namespace
+
 std::vector<PaperComparison> compare_with_paper(const std::string& scenario, const ParamOverrides& overrides,
                                                 const StochasticGame& g, const Certificate& c) {
   const std::string path = kPublishedSource;
@@ -227,14 +352,29 @@ std::vector<PaperComparison> compare_with_paper(const std::string& scenario, con
                   " -> " + x.after;
       if (pub && x.exact && *x.exact == *pub) match = true;
     }
-    if (cmp.ours.empty()) cmp.ours = "no change of equilibrium in the range";
+    if (cmp.ours.empty()) cmp.ours = "no change of the selected equilibrium in the range";
     cmp.differs = !match;
     cmp.reason =
         match ? "agrees exactly"
               : "the equilibrium at this state changes where shown (or nowhere in the range), not at the "
                 "published value";
+    // A claim of no change is about every equilibrium, not only the selected one: where the
+    // set of stage equilibria at the state changes, say where.
+    if (th.at("published").is_null()) {
+      std::string set_changes;
+      for (const auto* list : {&res.set_thresholds, &res.repeated_thresholds})
+        for (const auto& x : *list) set_changes += (set_changes.empty() ? "" : "; ") + x.change;
+      if (!set_changes.empty()) {
+        cmp.ours += "; but " + set_changes;
+        cmp.differs = true;
+        cmp.reason = "the selected equilibrium does not change, as claimed, but the set of equilibria at (" +
+                     label + ") does: an equilibrium the selection hides appears or vanishes where shown";
+      }
+    }
     out.push_back(cmp);
   }
+  for (const auto& th : sc.value("play_thresholds", json::array()))
+    out.push_back(compare_play_threshold(scenario, overrides, th));
   return out;
 }
 

@@ -33,6 +33,21 @@ std::vector<PaperComparison> compare_with_paper(const std::string& scenario, con
 // cause (a discount step too many or too few); `unit` is the published precision.
 std::string difference_reason(const Rational& ours, double published, double unit, double beta);
 
+// Entries that share one verdict, said once ("11 entries: one discount step too many"): the
+// page then reads as findings, not as a log. `entries` point into the rows grouped.
+struct ComparisonFinding {
+  std::string reason;
+  bool differs = false;
+  std::vector<const PaperComparison*> entries;
+};
+// Differences first, then agreements; within each, in the order each reason first appears.
+std::vector<ComparisonFinding> group_by_reason(const std::vector<const PaperComparison*>& rows);
+std::vector<ComparisonFinding> group_by_reason(const std::vector<PaperComparison>& rows);
+
+// The findings as text, one reason a block with its entries listed under it (analyze
+// --compare-paper).
+std::string comparison_findings_text(const std::vector<PaperComparison>& rows);
+
 // "5000/67 (74.6269)", or "99" for integers.
 std::string exact_text(const Rational& q);
 

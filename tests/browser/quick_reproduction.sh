@@ -6,4 +6,25 @@ bin="$1"; out="$2"
 rm -rf "$out"
 "$bin" reproduce --quick --quiet --jobs 2 --out "$out"
 for f in report.html numbers.json; do [ -s "$out/$f" ] || { echo "missing $out/$f"; exit 1; }; done
+# The numbers behind the fidelity claims (issue 15), checked before the browser part (which
+# is skipped where no Chromium is installed).
+python3 - "$out/numbers.json" <<'PY'
+import json, sys
+n = json.load(open(sys.argv[1]))
+problems = []
+q = [t for t in n["thresholds"] if t["param"] == "q"]
+rep = q[0]["stage_sets"]["repeated_state"] if q else {}
+if not any("(NE, NW)" in c["vanished"] and c["exact"] == "1/101" for c in rep.get("changes", [])):
+    problems.append("no repeated-state equilibrium (NE, NW) at (5,4) that leaves at q = 1/101")
+rows = [c for c in n["paper_comparisons"] if "held]" in c["what"] and "robot 2" in c["what"]]
+if len(rows) != 1 or "1/101" not in rows[0]["ours"]:
+    problems.append("robot 2's computed q threshold is not beside the published one")
+for name, algos in n["compare"].items():
+    for a in algos:
+        if not 0 <= a["converged_share"] <= 1 or a["nash_conv_ci95_bootstrap"][0] < 0:
+            problems.append(f"{name} {a['algorithm']}: share or NashConv interval out of range")
+if problems:
+    print("numbers.json check FAILED:\n  - " + "\n  - ".join(problems))
+    sys.exit(1)
+PY
 exec bash "$(dirname "$0")/check_report.sh" "$out"

@@ -28,6 +28,7 @@ struct ExperimentArgs {
   std::string algos = "nashq,iql,friend,foe,ceq-u,ceq-e,ceq-r,ceq-l,wolf";
   int seeds = 20;
   int jobs = 1;
+  double nash_conv_tol = ExperimentSettings{}.nash_conv_tolerance;
   std::string out;
 };
 
@@ -38,6 +39,8 @@ void fill_settings(ExperimentSettings& s, const ExperimentArgs& a, const std::st
   s.jobs = a.jobs;
   s.show_progress = !a.learning.quiet && ProgressBar::stderr_is_terminal();
   s.relative_tolerance = a.learning.eq_tol;
+  s.nash_conv_tolerance = a.nash_conv_tol;
+  if (!(a.nash_conv_tol >= 0)) throw InputError({"", 0, 0, "--nash-conv-tol"}, "must be >= 0");
   if (a.seeds < 1) throw InputError({"", 0, 0, "--seeds"}, "need at least one seed");
   if (a.jobs < 0) throw InputError({"", 0, 0, "--jobs"}, "must be >= 0 (0 = one per core)");
 }
@@ -103,11 +106,13 @@ void write_comparison(const ComparisonResult& r, const std::filesystem::path& di
   write_file_atomically(dir / (prefix + "_curves.csv"), r.curves_csv);
   for (const auto& s : r.algorithms)
     std::cout << fmt::format(
-        "{}: {} of {} seeds reach one of the analysis' start-state equilibria ({:.0f}% [{:.0f}%, {:.0f}%]), "
-        "{} one of any rule's; "
-        "NashConv mean {:.4g}, median {:.4g}, max {:.4g}; |Q - Q*|_inf mean {:.4g}\n",
-        s.algorithm, s.matched, s.runs, 100 * s.share.share, 100 * s.share.low, 100 * s.share.high,
-        s.matched_any, s.nash_conv.mean, s.nash_conv_median, s.nash_conv_max, s.sup_norm.mean);
+        "{}: {} of {} seeds at NashConv <= {} ({:.0f}% [{:.0f}%, {:.0f}%]); {} reach the analysis' selected "
+        "start-state equilibrium ({:.0f}% [{:.0f}%, {:.0f}%]), {} one of any rule's; "
+        "NashConv mean {:.4g} [{:.4g}, {:.4g}], median {:.4g}, max {:.4g}; |Q - Q*|_inf mean {:.4g}\n",
+        s.algorithm, s.converged, s.runs, s.nash_conv_tolerance, 100 * s.converged_share.share,
+        100 * s.converged_share.low, 100 * s.converged_share.high, s.matched, 100 * s.share.share,
+        100 * s.share.low, 100 * s.share.high, s.matched_any, s.nash_conv.mean, s.nash_conv.low,
+        s.nash_conv.high, s.nash_conv_median, s.nash_conv_max, s.sup_norm.mean);
   for (const auto& nf : comparison_figures(r, scenario, prefix)) draw(nf.figure, dir / nf.stem);
 }
 
@@ -173,6 +178,9 @@ const bool registered = register_command(61, "experiment", [](CLI::App& app) {
     sub->add_option("--exploit-prob", args->exploit_probs,
                     std::string(kExploitProbHelp) + "; " + k.exploit_help);
     sub->add_option("--seeds", args->seeds, "runs per setting")->capture_default_str();
+    sub->add_option("--nash-conv-tol", args->nash_conv_tol,
+                    "a run has converged when its NashConv is at most this (convergence, compare)")
+        ->capture_default_str();
     sub->add_option("--jobs", args->jobs, "worker threads (0 = one per core); results do not depend on it")
         ->capture_default_str();
     sub->add_option("--out", args->out, "output folder (default results/<experiment>-<scenario>)");

@@ -7,6 +7,7 @@
 #include "nashgrid/analysis/test_games.h"
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/random.h"
 #include "nashgrid/experiment/batch.h"
 #include "nashgrid/experiment/experiments.h"
 #include "nashgrid/experiment/result_files.h"
@@ -51,6 +52,48 @@ TEST(Statistics, StudentQuantilesAndIntervals) {
   EXPECT_NEAR(w.high, 0.763407, 1e-5);
   EXPECT_DOUBLE_EQ(geometric_mle(4), 0.25);
   EXPECT_DOUBLE_EQ(geometric_pmf(0.25, 3), 0.75 * 0.75 * 0.25);
+}
+
+TEST(Statistics, BootstrapIntervalStaysInTheRangeOfTheData) {
+  // Nine runs at NashConv 0 and one at 1000: mean 100, and mean +- t sd reaches below 0 (sd =
+  // 316.2, half width 2.262 * 316.2 / sqrt(10) = 226.2), which NashConv cannot. Resampling
+  // draws the outlier k times out of 10 with k ~ Binomial(10, 1/10): the resampled means are
+  // 100 k, so the ends are multiples of 100 inside [0, 1000], the lower one 0 (P(k = 0) =
+  // 0.349 > 2.5%) and the upper one 300 (P(k <= 2) = 0.930, P(k <= 3) = 0.987).
+  std::vector<double> x(9, 0.0);
+  x.push_back(1000);
+  auto t = mean_interval95(x);
+  EXPECT_LT(t.low, 0);
+  auto b = bootstrap_mean_interval95(x, 7);
+  EXPECT_DOUBLE_EQ(b.mean, 100);
+  EXPECT_EQ(b.low, 0);
+  EXPECT_EQ(b.high, 300);
+  EXPECT_EQ(b.n, 10u);
+  // Same seed, same interval; a constant sample has a zero-width one; NaN is dropped.
+  auto again = bootstrap_mean_interval95(x, 7);
+  EXPECT_EQ(again.low, b.low);
+  EXPECT_EQ(again.high, b.high);
+  std::vector<double> c{2, 2, 2, std::nan("")};
+  auto bc = bootstrap_mean_interval95(c, 1);
+  EXPECT_EQ(bc.n, 3u);
+  EXPECT_EQ(bc.low, 2);
+  EXPECT_EQ(bc.high, 2);
+}
+
+TEST(Statistics, BootstrapAgreesWithTheTIntervalOnASymmetricSample) {
+  // Two independent methods on a sample where both are valid: 200 draws of a uniform
+  // variable on [0, 1]; the bootstrap's ends lie within 15% of the t interval's half width
+  // of the t interval's ends.
+  Rng rng(11);
+  std::vector<double> x(200);
+  for (double& v : x) v = rng.uniform01();
+  auto t = mean_interval95(x);
+  auto b = bootstrap_mean_interval95(x, 3);
+  const double half = t.high - t.mean;
+  EXPECT_NEAR(b.low, t.low, 0.15 * half);
+  EXPECT_NEAR(b.high, t.high, 0.15 * half);
+  EXPECT_LE(b.low, b.mean);
+  EXPECT_GE(b.high, b.mean);
 }
 
 // The corridor game with k1 = k2 = 1 is one step long: from (a0, b0) the only joint action

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/random.h"
 #include "nashgrid/experiment/result_files.h"
 
 namespace nashgrid {
@@ -191,11 +192,12 @@ ComparisonResult compare_algorithms(const StochasticGame& game, const Experiment
       "algorithm,exploit_prob,seed_index,seed,steps,episodes,equilibrium_match,sup_norm,nash_conv,mean_path_"
       "length";
   for (int p = 1; p <= n; ++p) out.runs_csv += fmt::format(",avg_q_start_{}", p);
-  out.runs_csv += ",equilibrium_match_any,sup_norm_nearest\n";
+  out.runs_csv += ",equilibrium_match_any,sup_norm_nearest,nash_conv_within_tolerance\n";
   out.summary_csv =
       "algorithm,runs,matched,share,share_ci95_low,share_ci95_high,nash_conv_mean,nash_conv_ci95_low,"
       "nash_conv_ci95_high,nash_conv_median,nash_conv_max,sup_norm_mean,sup_norm_ci95_low,sup_norm_ci95_high,"
-      "path_length_mean,path_length_ci95_low,path_length_ci95_high,matched_any\n";
+      "path_length_mean,path_length_ci95_low,path_length_ci95_high,matched_any,nash_conv_tolerance,converged,"
+      "converged_share,converged_ci95_low,converged_ci95_high\n";
   out.curves_csv = "algorithm,step,measure,mean,ci95_low,ci95_high\n";
   for (std::size_t i = 0; i < algorithms.size(); ++i) {
     AlgorithmSummary sum;
@@ -212,6 +214,7 @@ ComparisonResult compare_algorithms(const StochasticGame& game, const Experiment
       o.sup_norm_nearest = r.final_metrics.sup_norm_nearest;
       o.sup_norm = r.final_metrics.sup_norm;
       o.nash_conv = r.nash_conv ? r.nash_conv->total : std::nan("");
+      o.converged = o.nash_conv <= settings.nash_conv_tolerance;  // false for NaN
       const auto completed = completed_episodes(r);
       o.mean_path_length = completed.mean_length;
       o.avg_q_start = r.final_metrics.avg_q_start;
@@ -221,17 +224,22 @@ ComparisonResult compare_algorithms(const StochasticGame& game, const Experiment
                                   o.seed, o.steps, o.episodes, o.equilibrium_match ? 1 : 0, t(o.sup_norm),
                                   t(o.nash_conv), t(o.mean_path_length));
       for (double v : o.avg_q_start) out.runs_csv += "," + t(v);
-      out.runs_csv += fmt::format(",{},{}\n", o.equilibrium_match_any ? 1 : 0, t(o.sup_norm_nearest));
+      out.runs_csv += fmt::format(",{},{},{}\n", o.equilibrium_match_any ? 1 : 0, t(o.sup_norm_nearest),
+                                  o.converged ? 1 : 0);
       ++sum.runs;
       sum.matched += o.equilibrium_match ? 1 : 0;
       sum.matched_any += o.equilibrium_match_any ? 1 : 0;
+      sum.converged += o.converged ? 1 : 0;
       nc.push_back(o.nash_conv);
       sn.push_back(o.sup_norm);
       if (completed.count) pl.push_back(o.mean_path_length);
       out.runs.push_back(std::move(o));
     }
     sum.share = wilson_interval95(sum.matched, sum.runs);
-    sum.nash_conv = mean_interval95(nc);
+    sum.nash_conv_tolerance = settings.nash_conv_tolerance;
+    sum.converged_share = wilson_interval95(sum.converged, sum.runs);
+    // Resampled with a stream of the experiment's own seed: same seed, same interval.
+    sum.nash_conv = bootstrap_mean_interval95(nc, Rng::derive_seed(settings.seed, 0xb0075 + i));
     sum.sup_norm = mean_interval95(sn);
     sum.path_length = mean_interval95(pl);
     std::vector<double> sorted = nc;
@@ -240,11 +248,12 @@ ComparisonResult compare_algorithms(const StochasticGame& game, const Experiment
     sum.nash_conv_median = m % 2 ? sorted[m / 2] : 0.5 * (sorted[m / 2 - 1] + sorted[m / 2]);
     sum.nash_conv_max = sorted.back();
     out.summary_csv += fmt::format(
-        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", sum.algorithm, sum.runs, sum.matched,
-        t(sum.share.share), t(sum.share.low), t(sum.share.high), t(sum.nash_conv.mean), t(sum.nash_conv.low),
-        t(sum.nash_conv.high), t(sum.nash_conv_median), t(sum.nash_conv_max), t(sum.sup_norm.mean),
-        t(sum.sup_norm.low), t(sum.sup_norm.high), t(sum.path_length.mean), t(sum.path_length.low),
-        t(sum.path_length.high), sum.matched_any);
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", sum.algorithm, sum.runs,
+        sum.matched, t(sum.share.share), t(sum.share.low), t(sum.share.high), t(sum.nash_conv.mean),
+        t(sum.nash_conv.low), t(sum.nash_conv.high), t(sum.nash_conv_median), t(sum.nash_conv_max),
+        t(sum.sup_norm.mean), t(sum.sup_norm.low), t(sum.sup_norm.high), t(sum.path_length.mean),
+        t(sum.path_length.low), t(sum.path_length.high), sum.matched_any, t(sum.nash_conv_tolerance),
+        sum.converged, t(sum.converged_share.share), t(sum.converged_share.low), t(sum.converged_share.high));
     // Curves: only over the checkpoints every seed has (all, for step-limited runs).
     std::size_t points = results[i * settings.seeds].checkpoints.size();
     for (int k = 1; k < settings.seeds; ++k)

@@ -6,8 +6,11 @@
 //                 over seeds, and the length histogram with its (shifted) geometric fit;
 //   q-average    (Fig. 8): the average Q (see CheckpointRecord) against steps, mean and 95%
 //                 band over seeds, one curve per exploration setting;
-//   convergence: the share of seeds whose learned start-state stage policy is one of the
-//                 analysis' equilibria, and the distribution of the final NashConv;
+//   convergence: the share of seeds whose final NashConv is within a stated tolerance (the
+//                 headline: it holds whichever equilibrium a run reaches), with a Wilson
+//                 interval; the NashConv mean with a bootstrap interval (it cannot be
+//                 negative); and the share whose start-state policy is the selected
+//                 equilibrium of the exact analysis, or any equilibrium it finds;
 //   compare:      all of the above metrics for several algorithms side by side.
 #pragma once
 
@@ -28,6 +31,10 @@ struct ExperimentSettings {
   int jobs = 1;  // worker threads (results do not depend on it)
   bool show_progress = false;
   double relative_tolerance = 1e-2;  // of the equilibrium match (ExactReference)
+  // A run has converged when the NashConv of its learned stationary profile is at most this
+  // (what all robots together gain by best responses; 0 for an exact equilibrium). It does not
+  // depend on which of the game's equilibria the run reached.
+  double nash_conv_tolerance = 0.5;
 };
 
 // ---- Fig. 7 ----
@@ -78,6 +85,7 @@ struct RunOutcome {
   std::uint64_t seed = 0;
   bool equilibrium_match = false;
   bool equilibrium_match_any = false;  // with any of the analysis' equilibria (other rules)
+  bool converged = false;              // nash_conv <= the tolerance
   double sup_norm_nearest = 0;
   double sup_norm = 0, nash_conv = 0, mean_path_length = 0;
   std::vector<double> avg_q_start;
@@ -86,8 +94,12 @@ struct RunOutcome {
 struct AlgorithmSummary {
   std::string algorithm;
   int runs = 0, matched = 0, matched_any = 0;
-  ShareInterval share;
-  MeanInterval nash_conv, sup_norm, path_length;
+  ShareInterval share;  // of `matched`
+  int converged = 0;    // runs with NashConv <= nash_conv_tolerance
+  double nash_conv_tolerance = 0;
+  ShareInterval converged_share;
+  MeanInterval nash_conv;  // bootstrap interval (NashConv >= 0)
+  MeanInterval sup_norm, path_length;
   double nash_conv_median = 0, nash_conv_max = 0;
   // sup-norm distance to the exact Nash Q at the start over steps: mean and band over seeds.
   std::vector<std::int64_t> steps;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "nashgrid/core/random.h"
 
 namespace nashgrid {
 
@@ -73,6 +76,31 @@ MeanInterval mean_interval95(std::span<const double> x) {
                 std::sqrt(static_cast<double>(x.size()));
   r.low = r.mean - half;
   r.high = r.mean + half;
+  return r;
+}
+
+MeanInterval bootstrap_mean_interval95(std::span<const double> x, std::uint64_t seed, int resamples) {
+  std::vector<double> v;
+  for (double d : x)
+    if (!std::isnan(d)) v.push_back(d);
+  MeanInterval r = mean_interval95(v);  // mean, sd, n; the ends are replaced below
+  if (v.size() < 2) return r;
+  Rng rng(seed);
+  std::vector<double> means(static_cast<std::size_t>(std::max(resamples, 1)));
+  for (double& m : means) {
+    double sum = 0;
+    for (std::size_t k = 0; k < v.size(); ++k) sum += v[rng.uniform_int(v.size())];
+    m = sum / static_cast<double>(v.size());
+  }
+  std::sort(means.begin(), means.end());
+  // The order statistics at 2.5% and 97.5% (nearest rank).
+  auto at = [&](double q) {
+    auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(means.size())));
+    return means[std::min(means.size() - 1, k == 0 ? 0 : k - 1)];
+  };
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  r.low = std::clamp(at(0.025), *lo, *hi);
+  r.high = std::clamp(at(0.975), *lo, *hi);
   return r;
 }
 

@@ -1,6 +1,7 @@
 // Small statistics for experiment summaries: mean with a Student-t 95% interval over
-// independent runs, a Wilson interval for shares, and the maximum-likelihood geometric fit
-// of path lengths (the paper's Fig. 7 says they are geometric).
+// independent runs, a percentile-bootstrap interval of the mean for quantities with a bounded
+// range (NashConv >= 0), a Wilson interval for shares, and the maximum-likelihood geometric
+// fit of path lengths (the paper's Fig. 7 says they are geometric).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,14 @@ struct MeanInterval {
 };
 // mean +- t_{0.975, n-1} sd / sqrt(n).
 MeanInterval mean_interval95(std::span<const double> x);
+
+// Percentile bootstrap interval of the mean (Efron & Tibshirani 1993, Sec. 13.3): the 2.5% and
+// 97.5% quantiles of the means of `resamples` resamples drawn with replacement. Unlike mean +-
+// t sd it never leaves [min x, max x], so a quantity that cannot be negative keeps a lower end
+// >= 0 however skewed the sample. Deterministic: the resampling stream is seeded by `seed`.
+// NaN entries are dropped; `sd` and `n` are those of the remaining sample.
+MeanInterval bootstrap_mean_interval95(std::span<const double> x, std::uint64_t seed = 0,
+                                       int resamples = 4000);
 
 // Quantile of Student's t distribution with `df` degrees of freedom (df >= 1), 0 < p < 1.
 double student_t_quantile(double p, double df);

@@ -113,9 +113,10 @@ PlotFigure q_average_figure(const QAverageResult& r, const std::string& scenario
 std::vector<NamedFigure> comparison_figures(const ComparisonResult& r, const std::string& scenario,
                                             const std::string& prefix) {
   PlotFigure share, conv;
-  share.title = "Share of seeds whose start-state stage policy is an exact equilibrium (" + scenario + ")";
+  const double tol = r.algorithms.empty() ? 0 : r.algorithms.front().nash_conv_tolerance;
+  share.title = fmt::format("Share of seeds with NashConv <= {} ({})", tol, scenario);
   share.ylabel = "share (95% Wilson interval)";
-  conv.title = "NashConv of the learned profile (" + scenario + ", mean and 95% interval)";
+  conv.title = "NashConv of the learned profile (" + scenario + ", mean and 95% bootstrap interval)";
   conv.ylabel = "NashConv";
   PlotSeries ss, cs;
   ss.style = cs.style = PlotSeries::Style::kErrorBars;
@@ -124,9 +125,9 @@ std::vector<NamedFigure> comparison_figures(const ComparisonResult& r, const std
     share.x_categories.push_back(s.algorithm);
     conv.x_categories.push_back(s.algorithm);
     ss.x.push_back(static_cast<double>(i));
-    ss.y.push_back(s.share.share);
-    ss.low.push_back(s.share.low);
-    ss.high.push_back(s.share.high);
+    ss.y.push_back(s.converged_share.share);
+    ss.low.push_back(s.converged_share.low);
+    ss.high.push_back(s.converged_share.high);
     cs.x.push_back(static_cast<double>(i));
     cs.y.push_back(s.nash_conv.mean);
     cs.low.push_back(s.nash_conv.low);

@@ -7,6 +7,7 @@
 #include "nashgrid/experiment/experiments.h"
 #include "nashgrid/experiment/result_files.h"
 #include "nashgrid/game/compile.h"
+#include "nashgrid/learning/learning_rate.h"
 #include "nashgrid/report/figures.h"
 #include "nashgrid/report/reproduction_context.h"
 #include "nashgrid/scenario/loader.h"
@@ -23,12 +24,19 @@ struct Budget {
   std::int64_t q_steps;        // Fig. 8 and convergence: steps per run
   std::int64_t compare_steps;  // comparison: steps per run
   int compare_seeds;
+  std::int64_t nashq_steps;  // Nash-Q's convergence budget on every two-robot built-in
+  int nashq_seeds;
 };
 
 Budget budget(const ReproductionContext& ctx) {
-  if (ctx.options.quick) return {100, 20000, 5000, std::min(ctx.seeds, 2)};
-  return {500, 200000, 50000, std::min(ctx.seeds, 10)};
+  if (ctx.options.quick) return {100, 20000, 5000, std::min(ctx.seeds, 2), 20000, std::min(ctx.seeds, 2)};
+  return {500, 200000, 50000, std::min(ctx.seeds, 10), 200000, std::min(ctx.seeds, 10)};
 }
+
+// The learning rate at which Nash-Q converges on every two-robot built-in within the budget
+// above (measured: docs/learning.md, "A budget that converges"): Even-Dar & Mansour's
+// polynomial rate 1 / n^0.7, which forgets early, all-ties Q values faster than 1 / n.
+const char* kConvergingRate = "poly:1,0.7";
 
 void settings(ExperimentSettings& s, const ReproductionContext& ctx, std::uint64_t salt) {
   s.seeds = ctx.seeds;
@@ -38,14 +46,19 @@ void settings(ExperimentSettings& s, const ReproductionContext& ctx, std::uint64
   s.base.max_episode_steps = 10000;
 }
 
+std::string share_text(int k, int n, const ShareInterval& w) {
+  return fmt::format("{} of {} ({:.0f}% [{:.0f}%, {:.0f}%])", k, n, 100 * w.share, 100 * w.low, 100 * w.high);
+}
+
 void comparison_rows(HtmlTable& t, const ComparisonResult& r, const std::string& scenario) {
   for (const auto& a : r.algorithms)
     t.rows.push_back(
         {HtmlCell::row_header(scenario),
          {a.algorithm},
-         {fmt::format("{} of {} ({:.0f}% [{:.0f}%, {:.0f}%])", a.matched, a.runs, 100 * a.share.share,
-                      100 * a.share.low, 100 * a.share.high)},
+         {share_text(a.converged, a.runs, a.converged_share)},
          {fmt::format("{:.4g} [{:.4g}, {:.4g}]", a.nash_conv.mean, a.nash_conv.low, a.nash_conv.high)},
+         {share_text(a.matched, a.runs, a.share)},
+         {fmt::format("{} of {}", a.matched_any, a.runs)},
          {fmt::format("{:.4g}", a.sup_norm.mean)},
          {fmt::format("{:.3g}", a.path_length.mean)}});
 }
@@ -55,22 +68,30 @@ json comparison_json(const ComparisonResult& r) {
   for (const auto& a : r.algorithms)
     j.push_back({{"algorithm", a.algorithm},
                  {"runs", a.runs},
+                 {"nash_conv_tolerance", a.nash_conv_tolerance},
+                 {"converged", a.converged},
+                 {"converged_share", a.converged_share.share},
+                 {"converged_share_ci95", {a.converged_share.low, a.converged_share.high}},
                  {"matched", a.matched},
                  {"share", a.share.share},
+                 {"matched_any", a.matched_any},
                  {"nash_conv_mean", a.nash_conv.mean},
+                 {"nash_conv_ci95_bootstrap", {a.nash_conv.low, a.nash_conv.high}},
                  {"sup_norm_mean", a.sup_norm.mean},
                  {"path_length_mean", a.path_length.mean}});
   return j;
 }
 
-HtmlTable comparison_table(const std::string& id, const std::string& caption) {
+HtmlTable comparison_table(const std::string& id, const std::string& caption, double tolerance) {
   HtmlTable t;
   t.id = id;
   t.caption = caption;
   t.header = {"scenario",
               "algorithm",
-              "seeds at an exact start-state equilibrium",
-              "NashConv (mean, 95%)",
+              fmt::format("seeds at NashConv <= {} (95% Wilson)", tolerance),
+              "NashConv (mean, 95% bootstrap)",
+              "seeds at the selected start-state equilibrium (95% Wilson)",
+              "at any equilibrium found",
               "max |Q - Q*| at the start",
               "mean path length"};
   return t;
@@ -172,13 +193,81 @@ void convergence(ReproductionContext& ctx, const StochasticGame& g1, const Budge
       "1% of that table's payoff range): the paper reports that, when it converges, it always gives one of "
       "Table 1's seven equilibria.",
       cc.seeds, b.q_steps));
-  HtmlTable t = comparison_table("convergence-table", "Convergence on Scenario I");
+  HtmlTable t = comparison_table("convergence-table", "Convergence on Scenario I", cc.nash_conv_tolerance);
   comparison_rows(t, r, "paper-1");
   ctx.html.table(t);
   for (const auto& nf : comparison_figures(r, "paper-1", "convergence_paper-1"))
     if (nf.stem.find("sup_norm") != std::string::npos)
       ctx.figure(nf.figure, nf.stem, "Distance of the learned start-state Q to the exact Nash Q of Table 1");
   ctx.numbers["convergence"] = comparison_json(r);
+}
+
+// Nash-Q with a budget and a learning rate at which it converges (NashConv within the stated
+// tolerance in at least 90% of seeds) on every two-robot built-in, beside the paper's 1/n rate
+// with the same budget.
+void nashq_budget(ReproductionContext& ctx, const Budget& b) {
+  ctx.html.begin_section("nashq-budget", "Nash-Q until it converges: a budget and a learning rate");
+  const double tol = ExperimentSettings{}.nash_conv_tolerance;
+  const LearningRate chosen = LearningRate::parse(kConvergingRate), paper{};
+  ctx.html.paragraph(fmt::format(
+      "Headline: the share of seeds whose learned stationary profile has NashConv at most {} (the sum over "
+      "robots of what a best response gains; 0 exactly at an equilibrium), whichever equilibrium a run "
+      "reaches. Beside it, the share whose start-state policy is the equilibrium the exact analysis selects "
+      "(rule first:0), and the share at any equilibrium the analysis finds. Each run: {} steps, exploit "
+      "probability 0.5, Lemke-Howson from label 0; learning rate {} (chosen by measurement: "
+      "docs/learning.md, \"A budget that converges\") beside the paper's 1/n(s,a) ({}). Intervals: Wilson "
+      "for shares, percentile bootstrap for the NashConv mean.",
+      tol, b.nashq_steps, kConvergingRate, paper.name()));
+  HtmlTable t = comparison_table(
+      "nashq-budget-table",
+      fmt::format("Nash-Q on every two-robot built-in ({} seeds x {} steps)", b.nashq_seeds, b.nashq_steps),
+      tol);
+  t.header.insert(t.header.begin() + 2, "learning rate");
+  json j = json::object();
+  std::vector<std::string> short_of;
+  int salt = 0;
+  for (const std::string name : {"paper-1", "paper-2", "hu-wellman-gg1", "hu-wellman-gg2"}) {
+    StochasticGame g = compile(load_scenario(name));
+    for (int which = 0; which < 2; ++which) {
+      const LearningRate& rate = which == 0 ? chosen : paper;
+      // The chosen rate as written (LearningRate::name() prints 0.7 as its nearest double).
+      const std::string rate_name = which == 0 ? kConvergingRate : paper.name();
+      ConvergenceConfig cc;
+      settings(cc, ctx, 40 + salt++);
+      cc.seeds = b.nashq_seeds;
+      cc.base.steps = b.nashq_steps;
+      cc.base.metrics_every = std::max<std::int64_t>(1, b.nashq_steps / 20);
+      cc.base.exploit_prob = 0.5;
+      cc.base.learner.alpha = rate;
+      ctx.log << "reproduce: Nash-Q budget on " << name << " with alpha " << rate_name << "\n";
+      auto r = run_convergence_experiment(g, cc);
+      ctx.data_file("nashq_budget_" + name + "_" + rate_name + "_runs.csv", r.runs_csv);
+      const std::size_t first = t.rows.size();
+      comparison_rows(t, r, name);
+      for (std::size_t k = first; k < t.rows.size(); ++k)
+        t.rows[k].insert(t.rows[k].begin() + 2, {rate_name});
+      j[name][rate_name] = comparison_json(r);
+      if (which == 0)
+        for (const auto& a : r.algorithms)
+          if (10 * a.converged < 9 * a.runs) short_of.push_back(name);
+    }
+  }
+  ctx.html.table(t);
+  ctx.html.paragraph(
+      short_of.empty()
+          ? fmt::format("With {} and {} steps, Nash-Q reaches NashConv <= {} in at least 90% of the "
+                        "seeds on every two-robot built-in.",
+                        kConvergingRate, b.nashq_steps, tol)
+          : fmt::format("With {} and {} steps, fewer than 90% of the seeds reach NashConv <= {} on: "
+                        "{}{}.",
+                        kConvergingRate, b.nashq_steps, tol, fmt::join(short_of, ", "),
+                        ctx.options.quick ? " (a quick run: the budget is cut)" : ""));
+  j["rate"] = kConvergingRate;
+  j["steps"] = b.nashq_steps;
+  j["seeds"] = b.nashq_seeds;
+  j["tolerance"] = tol;
+  j["short_of_90_percent"] = short_of;
+  ctx.numbers["nashq_budget"] = j;
 }
 
 void future_work(ReproductionContext& ctx, const Budget& b) {
@@ -191,10 +280,11 @@ void future_work(ReproductionContext& ctx, const Budget& b) {
       "the "
       "sum over robots of what a best response to the learned stationary profile gains (0 for an "
       "equilibrium).");
-  HtmlTable t =
-      comparison_table("compare-table", fmt::format("All algorithms ({} seeds x {} steps each, exploit "
-                                                    "probability 0.5)",
-                                                    b.compare_seeds, b.compare_steps));
+  HtmlTable t = comparison_table("compare-table",
+                                 fmt::format("All algorithms ({} seeds x {} steps each, exploit "
+                                             "probability 0.5)",
+                                             b.compare_seeds, b.compare_steps),
+                                 ExperimentSettings{}.nash_conv_tolerance);
   json j = json::object();
   std::vector<std::string> failures;
   for (const std::string name : {"paper-1", "paper-2", "hu-wellman-gg1", "hu-wellman-gg2"}) {
@@ -239,11 +329,12 @@ void write_learning_sections(ReproductionContext& ctx) {
   StochasticGame g1 = compile(load_scenario("paper-1"));
   figures_7_8(ctx, g1, b);
   convergence(ctx, g1, b);
+  nashq_budget(ctx, b);
   future_work(ctx, b);
-  ctx.numbers["learning_budget"] = {{"path_episodes", b.path_episodes},
-                                    {"q_steps", b.q_steps},
-                                    {"compare_steps", b.compare_steps},
-                                    {"compare_seeds", b.compare_seeds}};
+  ctx.numbers["learning_budget"] = {{"path_episodes", b.path_episodes}, {"q_steps", b.q_steps},
+                                    {"compare_steps", b.compare_steps}, {"compare_seeds", b.compare_seeds},
+                                    {"nashq_steps", b.nashq_steps},     {"nashq_seeds", b.nashq_seeds},
+                                    {"nashq_rate", kConvergingRate}};
 }
 
 }  // namespace nashgrid

@@ -17,6 +17,19 @@ endif()
 option(NASHGRID_TESTS "Build the tests" ON)
 option(NASHGRID_BENCH "Build the benchmarks" ON)
 option(NASHGRID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python package's module nashgrid._nashgrid (python/, docs/python.md): on by default when
+# pybind11 and the headers of Debian's /usr/bin/python3 (or -DPython3_EXECUTABLE) are found.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python of the nashgrid module")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 CONFIG QUIET)
+if(Python3_FOUND AND pybind11_FOUND AND NOT NASHGRID_SANITIZE)
+  set(nashgrid_python_default ON)
+else()
+  set(nashgrid_python_default OFF)
+endif()
+option(NASHGRID_PYTHON "Build the Python module nashgrid._nashgrid (pybind11)" ${nashgrid_python_default})
 
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
 # g++ 12 reports -Wrestrict on ordinary std::string concatenation at -O2 (GCC bug 105651,
@@ -63,6 +76,8 @@ if(NASHGRID_STATIC_COMMAND)
   # the static LAPACK that CoinUtils uses is Fortran
   set(NASHGRID_CLP_EXTRA gfortran quadmath)
   set(CMAKE_FIND_LIBRARY_SUFFIXES ${nashgrid_saved_suffixes})
+  # the shared CLP, for the targets that link shared libraries (nashgrid_dep below)
+  pkg_check_modules(CLP_SHARED REQUIRED IMPORTED_TARGET clp)
 endif()
 # fmt as a header-only library: Debian ships no static libfmt.
 find_package(fmt REQUIRED)
@@ -113,10 +128,31 @@ function(nashgrid_embed_file target file symbol what)
   target_sources(${target} PRIVATE ${out})
 endfunction()
 
-nashgrid_layer(core DEPS PkgConfig::GMPXX)
-nashgrid_layer(equilibrium DEPS nashgrid_core PRIVATE_DEPS PkgConfig::CLP ${NASHGRID_CLP_EXTRA})
+# The third-party libraries each layer links: static archives for the static command, shared
+# libraries for a target with the property NASHGRID_SHARED_DEPS (the Python module: Debian's
+# archives are not position-independent). $<TARGET_PROPERTY:...> in a link interface reads
+# the target being linked, so one set of layer archives serves both.
+function(nashgrid_dep name)
+  cmake_parse_arguments(D "" "" "STATIC;SHARED" ${ARGN})
+  add_library(nashgrid_dep_${name} INTERFACE)
+  set(shared "$<BOOL:$<TARGET_PROPERTY:NASHGRID_SHARED_DEPS>>")
+  target_link_libraries(nashgrid_dep_${name} INTERFACE "$<$<NOT:${shared}>:${D_STATIC}>" "$<${shared}:${D_SHARED}>")
+  install(TARGETS nashgrid_dep_${name} EXPORT nashgridTargets)
+endfunction()
+if(NASHGRID_STATIC_COMMAND)
+  nashgrid_dep(gmp STATIC PkgConfig::GMPXX SHARED gmpxx gmp)
+  nashgrid_dep(clp STATIC PkgConfig::CLP ${NASHGRID_CLP_EXTRA} SHARED PkgConfig::CLP_SHARED)
+  nashgrid_dep(yaml STATIC ${NASHGRID_YAML_CPP} SHARED yaml-cpp)
+else()
+  nashgrid_dep(gmp STATIC PkgConfig::GMPXX SHARED PkgConfig::GMPXX)
+  nashgrid_dep(clp STATIC PkgConfig::CLP SHARED PkgConfig::CLP)
+  nashgrid_dep(yaml STATIC yaml-cpp SHARED yaml-cpp)
+endif()
+
+nashgrid_layer(core DEPS nashgrid_dep_gmp)
+nashgrid_layer(equilibrium DEPS nashgrid_core PRIVATE_DEPS nashgrid_dep_clp)
 nashgrid_layer(topology DEPS nashgrid_core)
-nashgrid_layer(scenario DEPS nashgrid_topology PRIVATE_DEPS ${NASHGRID_YAML_CPP})
+nashgrid_layer(scenario DEPS nashgrid_topology PRIVATE_DEPS nashgrid_dep_yaml)
 # The built-in scenarios are scenarios/*.yaml, embedded into the scenario library at build time.
 file(GLOB NASHGRID_SCENARIO_YAML CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.yaml)
 add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios_data.cc
@@ -146,6 +182,10 @@ add_library(nashgrid_all INTERFACE)
 add_library(nashgrid::nashgrid ALIAS nashgrid_all)
 set_target_properties(nashgrid_all PROPERTIES EXPORT_NAME nashgrid)
 target_link_libraries(nashgrid_all INTERFACE ${NASHGRID_LAYERS})
+
+if(NASHGRID_PYTHON)
+  add_subdirectory(python)
+endif()
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${NASHGRID_SRC}/cli/*.cc)
 list(FILTER cli_srcs EXCLUDE REGEX "_test\\.cc$")

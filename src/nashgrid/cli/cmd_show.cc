@@ -1,13 +1,10 @@
 // `nashgrid show NAME|FILE`: the map with cell labels, starts and goals, the rules in words,
-// and the size of the compiled game.
-#include <fmt/format.h>
-
+// and the size of the compiled game (report/scenario_summary.h).
 #include <memory>
 
 #include "nashgrid/cli/command.h"
 #include "nashgrid/cli/scenario_args.h"
-#include "nashgrid/game/compile.h"
-#include "nashgrid/scenario/describe.h"
+#include "nashgrid/report/scenario_summary.h"
 
 namespace nashgrid::cli {
 namespace {
@@ -16,26 +13,7 @@ const bool registered = register_command(20, "show", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("show", "Draw a scenario's map and state its rules and game size");
   auto args = std::make_shared<ScenarioArgs>();
   add_scenario_args(cmd, *args);
-  cmd->callback([args] {
-    Scenario s = load_from_args(*args);
-    std::string out = fmt::format("{}: {}\n(source: {})\n\n", s.name, s.description, s.source);
-    out += fmt::format("Map ({} topology, {} cells; {}):\n", to_string(s.topology.kind()),
-                       s.topology.num_cells(), map_legend(s));
-    out += draw_map(s) + "\n" + describe_rules(s) + "\n";
-    try {
-      StochasticGame g = compile(s);
-      const StateId terminal = g.num_terminal_states();
-      out += fmt::format(
-          "Game: {} states ({} terminal, {} where play goes on), {} joint actions, {} transitions, "
-          "start state ({}), about {} KiB\n",
-          g.num_states(), terminal, g.num_states() - terminal, g.total_joint_actions(), g.num_transitions(),
-          g.state_label(g.start_state()), (g.memory_bytes() + 1023) / 1024);
-    } catch (const ModelError& e) {
-      // A map too big for a tabular game is still worth seeing (imported benchmark maps).
-      out += std::string("Game: not compiled: ") + e.what() + "\n";
-    }
-    emit(out);
-  });
+  cmd->callback([args] { emit(scenario_summary(load_from_args(*args))); });
 });
 
 }  // namespace

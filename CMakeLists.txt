@@ -183,10 +183,6 @@ add_library(nashgrid::nashgrid ALIAS nashgrid_all)
 set_target_properties(nashgrid_all PROPERTIES EXPORT_NAME nashgrid)
 target_link_libraries(nashgrid_all INTERFACE ${NASHGRID_LAYERS})
 
-if(NASHGRID_PYTHON)
-  add_subdirectory(python)
-endif()
-
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${NASHGRID_SRC}/cli/*.cc)
 list(FILTER cli_srcs EXCLUDE REGEX "_test\\.cc$")
 add_executable(nashgrid ${cli_srcs})
@@ -278,4 +274,9 @@ if(NASHGRID_BENCH)
   target_compile_definitions(bench_command_bench PRIVATE NASHGRID_BINARY="$<TARGET_FILE:nashgrid>"
                              NASHGRID_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_dependencies(bench_command_bench nashgrid)
+endif()
+
+# The Python package (python/CMakeLists.txt): after enable_testing(), for its tests.
+if(NASHGRID_PYTHON)
+  add_subdirectory(python)
 endif()

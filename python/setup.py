@@ -2,7 +2,7 @@
 and packages it with the pure-Python files: ``pip install --no-build-isolation ./python``.
 
 Environment: NASHGRID_BUILD_DIR (CMake build folder to use and keep; default a temporary
-one), CMAKE_BUILD_PARALLEL_LEVEL (jobs, default 2), NASHGRID_CMAKE_ARGS (more -D options)."""
+one; one already configured is only built), CMAKE_BUILD_PARALLEL_LEVEL (jobs, default 2), NASHGRID_CMAKE_ARGS (more -D options)."""
 
 import glob
 import os
@@ -27,6 +27,20 @@ class CMakeBuild(build_ext):
         if not os.path.exists(os.path.join(ROOT, "CMakeLists.txt")):
             raise RuntimeError(f"nashgrid: the CMake project is not at {ROOT} (install from the repository)")
         build = os.environ.get("NASHGRID_BUILD_DIR") or os.path.join(os.path.abspath(self.build_temp), "cmake")
+        # A folder already configured (NASHGRID_BUILD_DIR kept from before, or a developer's
+        # build tree with NASHGRID_PYTHON=ON) is only built; CMake re-runs itself if needed.
+        if not os.path.exists(os.path.join(build, "CMakeCache.txt")):
+            self.configure(build)
+        jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", "2")
+        subprocess.check_call(["cmake", "--build", build, "--target", "_nashgrid", "-j", jobs])
+        built = glob.glob(os.path.join(build, "python", "nashgrid", "_nashgrid*.so"))
+        if len(built) != 1:
+            raise RuntimeError(f"nashgrid: expected one built module in {build}/python/nashgrid, found {built}")
+        out = self.get_ext_fullpath(ext.name)
+        os.makedirs(os.path.dirname(out), exist_ok=True)
+        shutil.copyfile(built[0], out)
+
+    def configure(self, build):
         args = [
             "cmake",
             "-S",
@@ -44,14 +58,6 @@ class CMakeBuild(build_ext):
             args.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
         args += shlex.split(os.environ.get("NASHGRID_CMAKE_ARGS", ""))
         subprocess.check_call(args)
-        jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", "2")
-        subprocess.check_call(["cmake", "--build", build, "--target", "_nashgrid", "-j", jobs])
-        built = glob.glob(os.path.join(build, "python", "nashgrid", "_nashgrid*.so"))
-        if len(built) != 1:
-            raise RuntimeError(f"nashgrid: expected one built module in {build}/python/nashgrid, found {built}")
-        out = self.get_ext_fullpath(ext.name)
-        os.makedirs(os.path.dirname(out), exist_ok=True)
-        shutil.copyfile(built[0], out)
 
 
 setup(ext_modules=[CMakeExtension("nashgrid._nashgrid")], cmdclass={"build_ext": CMakeBuild})

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import os
+import warnings
 from fractions import Fraction
 from typing import Any, Iterable, List, Mapping, Optional, Sequence, Union
 
@@ -76,18 +77,38 @@ def analyze(
     what: ScenarioLike,
     *,
     set: Any = None,  # noqa: A002
-    selection: str = "first:0",
+    selection: Optional[str] = None,
     states: Optional[Sequence[str]] = None,
     all_states: bool = False,
+    search: Optional[bool] = None,
+    max_iterations: int = 0,
 ) -> Analysis:
     """Solves a scenario exactly, as ``nashgrid analyze`` does: Nash value iteration under the
-    stage-equilibrium ``selection`` rule (first[:K], welfare, maxmin, own:P, random:SEED), the
-    exact certificate, NashConv, and the equilibria found under the other rules.
+    stage-equilibrium ``selection`` rule (first[:K], welfare, maxmin, own:P, random:SEED;
+    default first:0), the exact certificate, NashConv, and the equilibria found under the
+    other rules (``search``: None runs it when no ``selection`` is given and the game has at
+    most 20000 states, as the command does; True / False as --search / --no-search).
+    ``max_iterations`` is the sweep budget of each rule (0: the command's default).
 
     ``states`` (labels like "8,5") and ``all_states`` choose the states the ``text()`` and
-    ``json()`` renderings show; ``stage(state)`` gives any state's exact table."""
+    ``json()`` renderings show; ``stage(state)`` gives any state's exact table. A rule that
+    reaches no fixed point is listed in ``failed_rules`` and warned about (RuntimeWarning)."""
     name, game = _scenario_and_game(what, set)
-    return _nashgrid.analyze(game, name, selection, list(states or []), bool(all_states))
+    a = _nashgrid.analyze(
+        game,
+        name,
+        "first:0" if selection is None else selection,
+        selection is not None,
+        list(states or []),
+        bool(all_states),
+        search,
+        int(max_iterations),
+    )
+    if a.failed_rules:
+        warnings.warn(
+            "; ".join(a.failed_rules) + " (no fixed point; max_iterations raises the budget)", RuntimeWarning, 2
+        )
+    return a
 
 
 def train(

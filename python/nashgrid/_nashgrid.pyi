@@ -123,7 +123,16 @@ class Simulation:
 
 StateRef = Union[int, str]
 
-def analyze(game: Game, scenario: str, selection: str, states: Sequence[str], all_states: bool) -> Analysis: ...
+def analyze(
+    game: Game,
+    scenario: str,
+    selection: str,
+    selection_given: bool,
+    states: Sequence[str],
+    all_states: bool,
+    search: Optional[bool],
+    max_iterations: int,
+) -> Analysis: ...
 
 class Analysis:
     @property
@@ -136,6 +145,10 @@ class Analysis:
     def iterations(self) -> int: ...
     @property
     def residual(self) -> float: ...
+    @property
+    def search_note(self) -> str: ...
+    @property
+    def failed_rules(self) -> List[str]: ...
     @property
     def states(self) -> List[int]: ...
     @property

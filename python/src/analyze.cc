@@ -40,6 +40,8 @@ struct Analysis {
   NashConv nc;
   std::vector<FoundEquilibrium> found;
   std::vector<StateId> states;
+  std::string search_note;
+  std::vector<std::string> failed;  // rules that reached no fixed point, as the command reports them
 
   Analysis(GamePtr g, std::string name, const std::string& selection)
       : game(std::move(g)),
@@ -58,6 +60,7 @@ struct Analysis {
     a.nc = nc;
     a.states = states;
     a.found = found;
+    a.search_note = search_note;
     return a;
   }
 
@@ -76,10 +79,16 @@ struct Analysis {
   }
 };
 
+// The default search (every rule: a solve and a certificate each) only up to this many states,
+// as cli/cmd_analyze.cc.
+constexpr StateId kDefaultSearchStates = 20000;
+
 std::shared_ptr<Analysis> analyze(GamePtr game, const std::string& scenario, const std::string& selection,
-                                  const std::vector<std::string>& state_labels, bool all_states) {
+                                  bool selection_given, const std::vector<std::string>& state_labels,
+                                  bool all_states, py::object search, int max_iterations) {
   auto a = std::make_shared<Analysis>(std::move(game), scenario, selection);
   const StochasticGame& g = *a->game;
+  if (max_iterations < 0) throw InputError({"", 0, 0, "max_iterations"}, "must be >= 0");
   if (all_states)
     for (StateId s = 0; s < g.num_states(); ++s)
       if (!g.is_terminal(s)) a->states.push_back(s);
@@ -91,14 +100,47 @@ std::shared_ptr<Analysis> analyze(GamePtr game, const std::string& scenario, con
     if (std::find(a->states.begin(), a->states.end(), *s) == a->states.end()) a->states.push_back(*s);
   }
   if (a->states.empty()) a->states.push_back(g.start_state());
-  py::gil_scoped_release release;
-  NashValueIterationOptions vo;
-  vo.selection = a->rule;
-  a->vi = nash_value_iteration(g, vo);
-  a->cert = certify(g, a->vi.policy);
-  a->nc = nash_conv(g, to_double(g, a->cert.policy));
-  // Every selection rule costs a full solve and certificate: only for games of moderate size.
-  if (g.num_states() <= 200000) a->found = find_equilibria(g, default_selection_rules(g));
+  const auto rules = default_selection_rules(g);
+  const std::string& name = a->rule.name();
+  bool run_search = !search.is_none() && search.cast<bool>();
+  if (!search.is_none() && !search.cast<bool>())
+    a->search_note = "Selection-rule search: off (--no-search; --search runs all " +
+                     std::to_string(rules.size()) + " rules)";
+  else if (search.is_none() && selection_given)
+    a->search_note = "Selection-rule search: off (--selection " + name + " alone; --search runs all " +
+                     std::to_string(rules.size()) + " rules)";
+  else if (search.is_none() && g.num_states() > kDefaultSearchStates)
+    a->search_note = "Selection-rule search: off (the game has " + std::to_string(g.num_states()) +
+                     " states, more than " + std::to_string(kDefaultSearchStates) + "; --search runs all " +
+                     std::to_string(rules.size()) + " rules)";
+  else
+    run_search = true;
+  bool interrupted = false;
+  {
+    py::gil_scoped_release release;
+    NashValueIterationOptions vo;
+    vo.selection = a->rule;
+    vo.max_iterations = max_iterations;
+    vo.on_sweep = [&interrupted](const NashValueIterationProgress&) {  // Ctrl-C stops the sweeps
+      py::gil_scoped_acquire acquire;
+      if (PyErr_CheckSignals() != 0) interrupted = true;
+      return !interrupted;
+    };
+    a->vi = nash_value_iteration(g, vo);
+    if (!interrupted) {
+      a->cert = certify(g, a->vi.policy);
+      a->nc = nash_conv(g, to_double(g, a->cert.policy));
+      if (run_search) {
+        KnownRuleResult known{name, &a->vi, &a->cert};
+        a->found = find_equilibria(g, rules, vo, {}, &known);
+      }
+    }
+  }
+  if (interrupted) throw py::error_already_set();
+  if (!a->vi.converged) a->failed.push_back("rule " + name + ": " + a->vi.describe(g));
+  for (const auto& f : a->found)
+    if (!f.converged && f.rules.front() != name)
+      a->failed.push_back("rule " + f.rules.front() + ": " + f.outcome_text);
   return a;
 }
 
@@ -143,8 +185,9 @@ py::array_t<double> policy_array(const StochasticGame& g, const Table& t, Get ge
 }  // namespace
 
 void bind_analyze(py::module_& m) {
-  m.def("analyze", &analyze, py::arg("game"), py::arg("scenario"), py::arg("selection"), py::arg("states"),
-        py::arg("all_states"));
+  m.def("analyze", &analyze, py::arg("game"), py::arg("scenario"), py::arg("selection"),
+        py::arg("selection_given"), py::arg("states"), py::arg("all_states"), py::arg("search"),
+        py::arg("max_iterations"));
 
   py::class_<Analysis, std::shared_ptr<Analysis>>(m, "Analysis",
                                                   "An exact analysis (nashgrid.analyze makes one).")
@@ -153,6 +196,13 @@ void bind_analyze(py::module_& m) {
       .def_property_readonly("converged", [](const Analysis& a) { return a.vi.converged; })
       .def_property_readonly("iterations", [](const Analysis& a) { return a.vi.iterations; })
       .def_property_readonly("residual", [](const Analysis& a) { return a.vi.residual; })
+      .def_property_readonly(
+          "search_note", [](const Analysis& a) { return a.search_note; },
+          "Why the multi-rule search did not run (empty when it did).")
+      .def_property_readonly(
+          "failed_rules", [](const Analysis& a) { return a.failed; },
+          "The selection rules that reached no fixed point, one line each (the command "
+          "prints them and exits with code 3).")
       .def_property_readonly(
           "states", [](const Analysis& a) { return a.states; },
           "The states the renderings show (start state by default).")

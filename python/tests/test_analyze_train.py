@@ -119,6 +119,21 @@ def test_analyze_states_and_overrides():
                   "--format", "json", "--exact")
     assert a.json(exact=True) == cli.stdout
     assert len(a.states) == sum(1 for s in range(a.game.num_states) if not a.game.is_terminal(s))
+    assert "--selection welfare alone" in a.search_note and a.equilibria_found == []
+    for kwargs, args in (
+        (dict(selection="welfare", search=True), ["--selection", "welfare", "--search"]),
+        (dict(search=False), ["--no-search"]),
+        (dict(max_iterations=5000), ["--max-iterations", "5000"]),
+    ):
+        b = nashgrid.analyze("hu-wellman-gg2", **kwargs)
+        assert b.json(exact=True) == run_cli("analyze", "hu-wellman-gg2", *args, "--format", "json", "--exact").stdout
+    # a budget too small: the rule is reported as the command reports it (there: exit code 3)
+    with pytest.warns(RuntimeWarning, match="no fixed point"):
+        c = nashgrid.analyze("hu-wellman-gg2", max_iterations=3, search=False)
+    cli = run_cli("analyze", "hu-wellman-gg2", "--max-iterations", "3", "--no-search", "--format", "json",
+                  "--exact", check=False)
+    assert cli.returncode == 3 and c.json(exact=True) == cli.stdout
+    assert [f"nashgrid: analyze: {line}" for line in c.failed_rules] == cli.stderr.splitlines()[: len(c.failed_rules)]
     with pytest.raises(nashgrid.InputError) as info:
         nashgrid.analyze("hu-wellman-gg2", states=["0,99"])
     cli = run_cli("analyze", "hu-wellman-gg2", "--state", "0,99", check=False)

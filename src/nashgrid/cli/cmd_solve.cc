@@ -19,6 +19,7 @@
 #include "nashgrid/equilibrium/lemke_howson.h"
 #include "nashgrid/equilibrium/linear_programs.h"
 #include "nashgrid/equilibrium/nfg_io.h"
+#include "nashgrid/equilibrium/nplayer_solver.h"
 #include "nashgrid/equilibrium/nplayer_support.h"
 #include "nashgrid/equilibrium/pure.h"
 #include "nashgrid/equilibrium/support_enumeration.h"
@@ -30,7 +31,7 @@ namespace {
 
 struct SolveArgs {
   std::vector<std::string> inputs;
-  std::string method = "lh";
+  std::string method;  // empty: lh for two players, simpdiv for more
   int label = 0;
   std::string objective = "utilitarian";
   bool exact = false;
@@ -108,8 +109,48 @@ Bimatrix<Rational> two_players(const NormalFormGame<Rational>& g, const std::str
   if (g.num_players() != 2)
     throw InputError(SourceLocation{file, 0, 0, "--method"},
                      "method '" + method + "' needs a two-player game; this one has " +
-                         std::to_string(g.num_players()) + " players (use pure or support)");
+                         std::to_string(g.num_players()) + " players (use simpdiv, pure or support)");
   return to_bimatrix(g);
+}
+
+// An upper bound on q as a double (q's nearest double, or the next one up).
+double double_above(const Rational& q) {
+  double d = nearest_double(q);
+  if (rational_from_double(d) < q) d = std::nextafter(d, INFINITY);
+  return d;
+}
+
+// Appends what is exactly true of a profile found in doubles: an exact rational equilibrium,
+// or exact bounds on every player's regret (an epsilon-equilibrium); JSON "certificate".
+void add_certificate(const NormalFormGame<Rational>& g, const StrategyProfile<double>& s, bool exact_output,
+                     Outcome& out) {
+  const NplayerCertificate c = certify(g, s);
+  nlohmann::json j;
+  nlohmann::json profile = nlohmann::json::array(), bound = nlohmann::json::array();
+  for (const auto& sp : c.profile) {
+    nlohmann::json js = nlohmann::json::array();
+    for (const auto& v : sp) js.push_back(to_string(v));
+    profile.push_back(js);
+  }
+  if (c.exact) {
+    std::string line = "# certificate: exact equilibrium NE";
+    for (const auto& sp : c.profile)
+      for (const auto& v : sp) line += "," + to_string(v);
+    out.text += line + " (zero regret in exact arithmetic)\n";
+    j = {{"kind", "exact"}, {"profile", profile}};
+  } else {
+    std::string line = "# certificate: epsilon-equilibrium, regret of each player at most";
+    nlohmann::json bd = nlohmann::json::array();
+    for (std::size_t p = 0; p < c.regret_bound.size(); ++p) {
+      line += (p ? ", " : " ") + fmt::format("{:.3g}", double_above(c.regret_bound[p]));
+      bound.push_back(to_string(c.regret_bound[p]));
+      bd.push_back(double_above(c.regret_bound[p]));
+    }
+    out.text += line + " (exact, for the printed " + (exact_output ? "rationals" : "doubles as rationals") +
+                " scaled to sum to 1)\n";
+    j = {{"kind", "epsilon"}, {"profile", profile}, {"regret_bound", bound}, {"regret_bound_double", bd}};
+  }
+  out.json["certificate"] = j;
 }
 
 CeObjective objective_of(const std::string& s) {
@@ -126,7 +167,7 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
   try {
     const NormalFormGame<Rational> g = read_nfg(file);
     const NormalFormGame<double> gd = to_double(g, file);  // refuses payoffs beyond double range
-    const std::string& m = a.method;
+    const std::string m = !a.method.empty() ? a.method : g.num_players() == 2 ? "lh" : "simpdiv";
     const bool lp = m == "minimax" || m == "ce" || m == "cce";
     if (a.exact && lp)
       throw InputError(SourceLocation{"", 0, 0, "--exact"},
@@ -159,6 +200,23 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
         opt.max_equilibria = 0;
         add_profiles(support_search_equilibria(gd, opt), "NE", out);
       }
+    } else if (m == "simpdiv") {
+      NplayerSolver solver;
+      NplayerOptions opt;
+      opt.mixed_only = true;
+      const NplayerResult r = solver.solve(gd, opt);
+      if (!r.found)
+        throw SolverError(fmt::format("simplicial subdivision found no profile within the regret tolerance "
+                                      "(smallest regret {:.3g} after {} restarts)",
+                                      r.max_regret, r.restarts));
+      const NplayerCertificate c = certify(g, r.strategies);
+      if (a.exact)
+        add_profiles(std::vector{Equilibrium<Rational>{c.profile, expected_payoffs(g, c.profile)}}, "NE", out);
+      else
+        add_profiles(std::vector{Equilibrium<double>{r.strategies, r.payoffs}}, "NE", out);
+      add_certificate(g, r.strategies, a.exact, out);
+      out.json["restarts"] = r.restarts;
+      out.json["pivots"] = r.pivots;
     } else if (m == "pure") {
       if (a.exact)
         add_profiles(pure_equilibria(g), "NE", out);
@@ -257,10 +315,14 @@ const bool registered = register_command(60, "solve", [](CLI::App& app) {
   auto a = std::make_shared<SolveArgs>();
   cmd->add_option("files", a->inputs, ".nfg files or folders of them (solved in order)")->required();
   cmd->add_option("--method", a->method,
-                  "lh (Lemke-Howson from --label), all (every extreme equilibrium), support (support "
-                  "enumeration), pure, minimax (zero-sum on player 1's payoffs), ce, cce (joint "
-                  "distributions over profiles, last player's action fastest)")
-      ->check(CLI::IsMember({"lh", "all", "support", "pure", "minimax", "ce", "cce"}));
+                  "Two players: lh (default; Lemke-Howson from --label), all (every extreme equilibrium), "
+                  "support (support enumeration), pure, minimax (zero-sum on player 1's payoffs), ce, cce "
+                  "(joint distributions over profiles, last player's action fastest), simpdiv. Three or more "
+                  "players: simpdiv (default; one equilibrium by simplicial subdivision with restarts and "
+                  "Newton on its support, verified by regret, with a certificate: exact, or an exact bound "
+                  "on every player's regret), pure (every pure equilibrium, exact), support (support search "
+                  "in floating point, every equilibrium it finds), ce, cce")
+      ->check(CLI::IsMember({"lh", "all", "support", "pure", "minimax", "ce", "cce", "simpdiv"}));
   cmd->add_option("--label", a->label,
                   "Lemke-Howson's dropped label: 0..m-1 row actions, m..m+n-1 column actions");
   cmd->add_option("--objective", a->objective, "objective of ce / cce (player 1 for libertarian)")

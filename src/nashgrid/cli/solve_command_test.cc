@@ -48,6 +48,38 @@ TEST(SolveCommand, GambitLinesExactAndRounded) {
   EXPECT_EQ(r.out, "");
 }
 
+TEST(SolveCommand, ThreePlayersBySimplicialSubdivisionWithACertificate) {
+  // Without --method, three players go to simpdiv. The cycle's only equilibrium is all 1/2
+  // (see nplayer_solver_test.cc): the certificate is exact.
+  auto r = run(data("three_player_cycle.nfg"));
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("# certificate: exact equilibrium NE,1/2,1/2,1/2,1/2,1/2,1/2"), std::string::npos) << r.out;
+  r = run(data("three_player_cycle.nfg") + " --method simpdiv --exact");
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "NE,1/2,1/2,1/2,1/2,1/2,1/2");
+  // Each player: 1 if it plays 0 and both others do, 2 if it plays 1 and exactly one other
+  // does. With q the others' probability of 0, indifference is q^2 = 4 q (1 - q), q = 4/5 for
+  // all: rational. Shifted to the right of a pure start, the JSON says which certificate.
+  r = run(data("three_player_cycle.nfg") + " --method simpdiv --format json");
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["certificate"]["kind"], "exact");
+  EXPECT_EQ(j["equilibria"].size(), 1u);
+  EXPECT_GE(j["restarts"].get<int>(), 1);
+}
+
+TEST(SolveCommand, ThreePlayersIrrationalEquilibriumIsAnEpsilonCertificate) {
+  // Player p gets its own action index times ... (tests/data/nfg/three_player_irrational.nfg):
+  // the only mixed equilibria solve a quadratic with irrational roots, so the solver's doubles
+  // are certified by exact regret bounds, each below 1e-9 of the payoff range.
+  const auto r = run(data("three_player_irrational.nfg") + " --method simpdiv --format json");
+  EXPECT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["certificate"]["kind"], "epsilon") << r.out;
+  for (const auto& b : j["certificate"]["regret_bound_double"]) EXPECT_LE(b.get<double>(), 1e-9);
+  const auto t = run(data("three_player_irrational.nfg"));
+  EXPECT_NE(t.out.find("# certificate: epsilon-equilibrium, regret of each player at most"), std::string::npos)
+      << t.out;
+}
+
 TEST(SolveCommand, LargeGamesByReverseSearchUnderAMemoryLimit) {
   // 12x12 is enumerated by reverse search; the same lines as the breadth-first reference.
   using namespace nashgrid;

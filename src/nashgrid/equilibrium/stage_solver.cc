@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <cstdio>
 
+#include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
 #include "nashgrid/equilibrium/bimatrix.h"
 #include "nashgrid/equilibrium/lemke_howson.h"
-#include "nashgrid/equilibrium/nplayer_support.h"
-#include "nashgrid/equilibrium/pure.h"
+#include "nashgrid/equilibrium/nfg_io.h"
+#include "nashgrid/equilibrium/nplayer_solver.h"
 #include "nashgrid/equilibrium/selection.h"
 #include "nashgrid/equilibrium/verify.h"
 #include "nashgrid/equilibrium/vertex_enumeration.h"
@@ -18,6 +21,8 @@ struct StageSolver::Workspace {
   std::vector<double> a, b;
   LemkeHowsonWorkspace lh;
   ExtremeEquilibriaWorkspace all;
+  NormalFormGame<double> game;  // n != 2 players
+  NplayerSolver nplayer;
 };
 
 StageSolver::StageSolver(SelectionRule rule) : rule_(rule), ws_(std::make_unique<Workspace>()) {}
@@ -77,7 +82,69 @@ Bimatrix<Rational> rational_game(const std::vector<double>& a, const std::vector
   return g;
 }
 
+// Writes a stage game that could not be solved where it can be found again, and says where.
+std::string write_unsolved(const NormalFormGame<double>& g) {
+  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+  for (double v : g.payoffs()) h = detail::mix(h, std::hash<double>{}(v));
+  for (int k : g.num_actions()) h = detail::mix(h, static_cast<std::uint64_t>(k));
+  try {
+    char name[64];
+    std::snprintf(name, sizeof name, "nashgrid-stage-game-%016llx.nfg", static_cast<unsigned long long>(h));
+    const auto path = std::filesystem::temp_directory_path() / name;
+    write_file_atomically(path, to_nfg(g));
+    return "; the stage game is written to " + path.string();
+  } catch (const std::exception& e) {
+    return std::string("; the stage game could not be written: ") + e.what();
+  }
+}
+
 }  // namespace
+
+// n != 2: the pure equilibria in profile order, picked by the rule; if none, the n-player
+// solver (simplicial subdivision, Newton on the support, regret check).
+void StageSolver::solve_nplayer(std::span<const int> num_actions, std::span<const double> payoffs,
+                                std::span<double> strategies, std::span<double> values, double tol) {
+  Workspace& w = *ws_;
+  if (!std::equal(num_actions.begin(), num_actions.end(), w.game.num_actions().begin(), w.game.num_actions().end()))
+    w.game = NormalFormGame<double>(std::vector<int>(num_actions.begin(), num_actions.end()));
+  std::copy(payoffs.begin(), payoffs.end(), w.game.payoffs().begin());
+  const NormalFormGame<double>& g = w.game;
+  const int players = g.num_players();
+  const auto pure = w.nplayer.pure_profiles(g);
+  StrategyProfile<double> chosen;
+  if (!pure.empty()) {
+    const std::size_t k = pure[detail::select_index<double>(
+        pure.size(), players, rule_, [&](std::size_t e, int p) { return g.payoff(pure[e], p); })];
+    const auto a = g.profile(k);
+    chosen.resize(players);
+    for (int p = 0; p < players; ++p) {
+      chosen[p].assign(g.num_actions(p), 0.0);
+      chosen[p][a[p]] = 1;
+    }
+  } else {
+    NplayerOptions opt;
+    opt.mixed_only = true;
+    const NplayerResult r = w.nplayer.solve(g, opt);
+    if (!r.found)
+    {
+      char what[160];
+      std::snprintf(what, sizeof what,
+                    "StageSolver: no equilibrium of the %d-player stage game verified (smallest regret %.3g "
+                    "after %d restarts)",
+                    players, r.max_regret, r.restarts);
+      throw SolverError(what + write_unsolved(g));
+    }
+    chosen = r.strategies;
+  }
+  if (!is_nash(g, chosen, tol))
+    throw SolverError("StageSolver: the " + std::to_string(players) + "-player equilibrium does not verify" +
+                      write_unsolved(g));
+  const auto u = expected_payoffs(g, chosen);
+  std::size_t off = 0;
+  for (int p = 0; p < players; ++p)
+    for (double v : chosen[p]) strategies[off++] = v;
+  for (int p = 0; p < players; ++p) values[p] = u[p];
+}
 
 void StageSolver::solve(std::span<const int> num_actions, std::span<const double> payoffs,
                         std::span<double> strategies, std::span<double> values) {
@@ -101,26 +168,7 @@ void StageSolver::solve(std::span<const int> num_actions, std::span<const double
   const double tol = 1e-9 * (hi - lo > 0 ? hi - lo : 1.0);
 
   if (players != 2) {
-    NormalFormGame<double> g(std::vector<int>(num_actions.begin(), num_actions.end()));
-    std::copy(payoffs.begin(), payoffs.end(), g.payoffs().begin());
-    std::vector<Equilibrium<double>> eqs = pure_equilibria(g);
-    std::size_t pick = 0;
-    if (!eqs.empty()) {
-      pick = select_equilibrium(eqs, rule_);
-    } else {
-      SupportSearchOptions opt;
-      opt.skip_pure = true;
-      opt.seed = rule_.seed;
-      eqs = support_search_equilibria(g, opt);
-      if (eqs.empty())
-        throw SolverError("StageSolver: no equilibrium of the " + std::to_string(players) +
-                          "-player game verified (support search exhausted)");
-    }
-    if (!is_nash(g, eqs[pick].strategies, tol)) throw SolverError("StageSolver: result does not verify");
-    std::size_t off = 0;
-    for (int p = 0; p < players; ++p)
-      for (double v : eqs[pick].strategies[p]) strategies[off++] = v;
-    for (int p = 0; p < players; ++p) values[p] = eqs[pick].payoffs[p];
+    solve_nplayer(num_actions, payoffs, strategies, values, tol);
     return;
   }
 

@@ -31,9 +31,11 @@ class StageSolver {
   // equilibria (vertex enumeration in doubles, exact fallback), in the order documented in
   // vertex_enumeration.h. The enumeration rules cost grows exponentially with the number of
   // actions (see docs/performance.md): meant for up to about 10 actions per player.
-  // n != 2 players: the pure equilibria in profile order, picked by the rule (first:K takes the
-  // first); if there are none, the first mixed equilibrium of the support search
-  // (nplayer_support.h), whatever the rule; SolverError if that search verifies nothing.
+  // n != 2 players: the pure equilibria in profile order (found in one pass, nplayer_pure.h),
+  // picked by the rule (first:K takes the first); if there are none, the mixed equilibrium of
+  // the n-player solver (nplayer_solver.h: simplicial subdivision with restarts, Newton on the
+  // support, regret check), whatever the rule; SolverError if nothing verifies, naming the
+  // .nfg file the stage game was written to (in the temporary folder).
   // Solves the game whose payoffs are laid out as in NormalFormGame ([profile * n + player],
   // num_actions[p] actions for player p). Writes the chosen equilibrium's mixed strategies
   // concatenated player after player into `strategies` (size sum(num_actions)) and each
@@ -46,6 +48,9 @@ class StageSolver {
              std::span<double> values);
 
  private:
+  void solve_nplayer(std::span<const int> num_actions, std::span<const double> payoffs,
+                     std::span<double> strategies, std::span<double> values, double tol);
+
   SelectionRule rule_;
   struct Workspace;
   std::unique_ptr<Workspace> ws_;

@@ -1,0 +1,186 @@
+#include "nashgrid/equilibrium/nplayer_solver.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "nashgrid/core/error.h"
+#include "nashgrid/equilibrium/nplayer_newton.h"
+#include "nashgrid/equilibrium/verify.h"
+
+namespace nashgrid {
+
+namespace {
+
+std::vector<std::vector<double>> unflatten(const NormalFormGame<double>& g, const std::vector<int>& off,
+                                           const std::vector<double>& s) {
+  std::vector<std::vector<double>> out(g.num_players());
+  for (int p = 0; p < g.num_players(); ++p) out[p].assign(s.begin() + off[p], s.begin() + off[p + 1]);
+  return out;
+}
+
+}  // namespace
+
+NplayerResult NplayerSolver::solve(const NormalFormGame<double>& game, const NplayerOptions& opt) {
+  using namespace nplayer;
+  NplayerResult res;
+  const int n = game.num_players();
+  if (n == 0 || game.num_profiles() == 0) throw Error("n-player solver: empty game");
+  for (double v : game.payoffs())
+    if (!std::isfinite(v)) throw SolverError("n-player solver: payoff is not finite");
+  const auto [lo, hi] = std::minmax_element(game.payoffs().begin(), game.payoffs().end());
+  const double range = *hi - *lo > 0 ? *hi - *lo : 1.0;
+  const double tol = opt.tolerance * range;
+  const std::vector<int> off = action_offsets(game.num_actions());
+  std::vector<double> u(off[n]);
+  auto finish = [&](const std::vector<double>& s, double regret) {
+    res.found = true;
+    res.max_regret = regret;
+    res.strategies = unflatten(game, off, s);
+    deviation_values(game, off, s, u);
+    res.payoffs.assign(n, 0.0);
+    for (int p = 0; p < n; ++p)
+      for (int a = off[p]; a < off[p + 1]; ++a) res.payoffs[p] += s[a] * u[a];
+    return res;
+  };
+
+  if (!opt.mixed_only) {
+    const auto pure = pure_.find(game);
+    if (!pure.empty()) {
+      const auto a = game.profile(pure[0]);
+      std::vector<double> s(off[n], 0.0);
+      for (int p = 0; p < n; ++p) s[off[p] + a[p]] = 1;
+      res.pure = true;
+      return finish(s, max_regret(game, off, s, u));
+    }
+  }
+
+  std::vector<double> start(off[n]);
+  for (int p = 0; p < n; ++p)
+    for (int a = off[p]; a < off[p + 1]; ++a) start[a] = 1.0 / game.num_actions(p);
+  std::vector<double> best_s, trial, fs(off[n]), scratch(off[n]);
+  std::vector<char> support(off[n]);
+  double best = INFINITY, delta = opt.initial_mesh;
+  auto consider = [&](const std::vector<double>& s) {
+    const double r = max_regret(game, off, s, u);
+    if (r < best) {
+      best = r;
+      best_s = s;
+    }
+    return r <= tol;
+  };
+  auto try_support = [&](const std::vector<double>& from) {
+    if (!support_newton(game, off, support, trial = from, range)) return false;
+    res.newton = true;
+    if (consider(trial)) return true;
+    res.newton = false;
+    return false;
+  };
+  for (int restart = 0; restart < opt.max_restarts; ++restart) {
+    const SimplicialPath path = simpdiv_.run(game, start, delta, opt.max_pivots);
+    ++res.restarts;
+    res.pivots += path.pivots;
+    if (!path.ended) {
+      // Breakdown (or budget): move the start a little towards the centroid and refine.
+      for (int p = 0; p < n; ++p)
+        for (int a = off[p]; a < off[p + 1]; ++a)
+          start[a] = 0.9 * start[a] + 0.1 / game.num_actions(p);
+      delta /= 2;
+      continue;
+    }
+    const std::vector<double>& s = path.s;
+    if (consider(s)) return finish(best_s, best);
+    // Support guesses: the best replies of the projection map at s, then the actions s plays
+    // with probability above the mesh.
+    deviation_values(game, off, s, u);
+    fs = s;
+    for (int p = 0; p < n; ++p) {
+      for (int a = off[p]; a < off[p + 1]; ++a) fs[a] += u[a] / range;
+      project_to_simplex(&fs[off[p]], off[p + 1] - off[p], scratch.data());
+    }
+    for (int a = 0; a < off[n]; ++a) support[a] = fs[a] > 0;
+    if (try_support(s)) return finish(best_s, best);
+    std::vector<char> first = support;
+    for (int a = 0; a < off[n]; ++a) support[a] = s[a] > delta;
+    if (support != first && try_support(s)) return finish(best_s, best);
+    start = s;
+    delta /= 2;
+  }
+  if (best <= tol) return finish(best_s, best);
+  res.found = false;
+  res.max_regret = best;
+  if (!best_s.empty()) res.strategies = unflatten(game, off, best_s);
+  return res;
+}
+
+namespace {
+
+// The best rational approximation of x with denominator at most max_den (continued fractions).
+Rational best_rational(double x, long max_den) {
+  if (!std::isfinite(x)) return Rational(0);
+  const Rational target = rational_from_double(x);
+  mpz_class h0 = 0, h1 = 1, k0 = 1, k1 = 0;
+  Rational rest = target;
+  for (int it = 0; it < 64; ++it) {
+    mpz_class a = rest.get_num() / rest.get_den();  // floor for positive; fine for our x >= 0
+    if (rest < 0 && a * rest.get_den() != rest.get_num()) a -= 1;
+    const mpz_class h2 = a * h1 + h0, k2 = a * k1 + k0;
+    if (k2 > max_den) break;
+    h0 = h1, h1 = h2, k0 = k1, k1 = k2;
+    const Rational frac = rest - Rational(a);
+    if (frac == 0) break;
+    rest = 1 / frac;
+  }
+  if (k1 == 0) return target;
+  Rational q(h1, k1);
+  q.canonicalize();
+  return q;
+}
+
+}  // namespace
+
+NplayerCertificate certify(const NormalFormGame<Rational>& game, const std::vector<std::vector<double>>& strategies) {
+  NplayerCertificate c;
+  const int n = game.num_players();
+  if (static_cast<int>(strategies.size()) != n) throw Error("certify: wrong number of players");
+  // First try: small-denominator rationals near the doubles, rescaled to sum to one.
+  for (long max_den : {1000L, 1000000L}) {
+    StrategyProfile<Rational> q(n);
+    bool ok = true;
+    for (int p = 0; p < n && ok; ++p) {
+      Rational sum = 0;
+      for (double v : strategies[p]) {
+        q[p].push_back(best_rational(std::max(0.0, v), max_den));
+        sum += q[p].back();
+      }
+      if (sum <= 0) ok = false;
+      else
+        for (auto& v : q[p]) v /= sum;
+    }
+    if (!ok) continue;
+    const auto r = regrets(game, q);
+    if (std::all_of(r.begin(), r.end(), [](const Rational& x) { return x == 0; })) {
+      c.exact = true;
+      c.profile = q;
+      c.regret_bound = r;
+      c.max_regret_bound = 0;
+      return c;
+    }
+  }
+  // Else: the doubles as exact rationals, each player's divided by its exact sum.
+  StrategyProfile<Rational> q(n);
+  for (int p = 0; p < n; ++p) {
+    Rational sum = 0;
+    for (double v : strategies[p]) {
+      q[p].push_back(rational_from_double(std::max(0.0, v)));
+      sum += q[p].back();
+    }
+    if (sum <= 0) throw Error("certify: a strategy has no probability");
+    for (auto& v : q[p]) v /= sum;
+  }
+  c.regret_bound = regrets(game, q);
+  c.profile = std::move(q);
+  c.max_regret_bound = *std::max_element(c.regret_bound.begin(), c.regret_bound.end());
+  return c;
+}
+
+}  // namespace nashgrid

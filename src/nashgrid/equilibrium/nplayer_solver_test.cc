@@ -1,0 +1,168 @@
+// The n-player solver (nplayer_solver.h): the pure pass against the direct check of every
+// profile, every returned profile checked by exact (rational) regret, the two-player case
+// against the exact enumeration of extreme equilibria, and hand-checked games.
+#include "nashgrid/equilibrium/nplayer_solver.h"
+
+#include <gtest/gtest.h>
+
+#include "nashgrid/core/random.h"
+#include "nashgrid/equilibrium/bimatrix.h"
+#include "nashgrid/equilibrium/nfg_io.h"
+#include "nashgrid/equilibrium/pure.h"
+#include "nashgrid/equilibrium/verify.h"
+#include "nashgrid/equilibrium/vertex_enumeration.h"
+
+namespace nashgrid {
+namespace {
+
+// Random payoffs: uniform in [0, 1), or in {0, 1} (degenerate: ties everywhere).
+NormalFormGame<double> random_game(Rng& rng, std::vector<int> actions, bool binary) {
+  NormalFormGame<double> g(std::move(actions));
+  for (double& x : g.payoffs()) x = binary ? static_cast<double>(rng.uniform_int(2)) : rng.uniform01();
+  return g;
+}
+
+// The largest exact regret of the doubles of `s` (read as rationals, each player's scaled to
+// sum to one exactly), as a double rounded up a little.
+double exact_max_regret(const NormalFormGame<double>& g, const std::vector<std::vector<double>>& s) {
+  const auto c = certify(to_rational(g), s);
+  return c.max_regret_bound.get_d();
+}
+
+double range_of(const NormalFormGame<double>& g) {
+  const auto [lo, hi] = std::minmax_element(g.payoffs().begin(), g.payoffs().end());
+  return *hi - *lo > 0 ? *hi - *lo : 1.0;
+}
+
+TEST(PureEquilibriumMarks, AgreesWithTheDirectCheck) {
+  Rng rng(11);
+  PureEquilibriumMarks marks;
+  for (int t = 0; t < 400; ++t) {
+    const int n = 2 + static_cast<int>(rng.uniform_int(3));
+    std::vector<int> a(n);
+    for (int& k : a) k = 1 + static_cast<int>(rng.uniform_int(4));
+    const auto g = random_game(rng, a, t % 2 == 0);
+    const auto found = marks.find(g);
+    const auto expect = pure_equilibrium_profiles(g);
+    EXPECT_EQ(std::vector<std::size_t>(found.begin(), found.end()), expect) << t;
+  }
+}
+
+TEST(NplayerSolver, MatchingCycleHasTheUniqueMixedEquilibrium) {
+  // Player 0 wants to match 1, 1 to match 2, 2 to differ from 0: no pure equilibrium, and the
+  // only equilibrium is everyone (1/2, 1/2) (if anyone played pure, everyone would).
+  NormalFormGame<double> g({2, 2, 2});
+  for (std::size_t k = 0; k < 8; ++k) {
+    const auto a = g.profile(k);
+    g.payoff(k, 0) = a[0] == a[1];
+    g.payoff(k, 1) = a[1] == a[2];
+    g.payoff(k, 2) = a[2] != a[0];
+  }
+  NplayerSolver solver;
+  const auto r = solver.solve(g);
+  ASSERT_TRUE(r.found);
+  EXPECT_FALSE(r.pure);
+  for (const auto& s : r.strategies)
+    for (double x : s) EXPECT_NEAR(x, 0.5, 1e-12);
+  const auto c = certify(to_rational(g), r.strategies);
+  EXPECT_TRUE(c.exact);
+  for (const auto& s : c.profile)
+    for (const auto& x : s) EXPECT_EQ(x, Rational(1, 2));
+}
+
+TEST(NplayerSolver, IrrationalEquilibriumGetsAnEpsilonCertificate) {
+  // A 2x2x2 game in which each player's indifference condition is bilinear in the others':
+  // with u_0 = x1 x2 - 1/2 style payoffs the equilibrium solves a quadratic.
+  // Player p gets 1 at (a_p = 0 and the other two both play 0), 2 at (a_p = 1 and exactly
+  // one of the others plays 1) and else 0: indifference 1 * q^2 = 2 * 2 q (1 - q) with q the
+  // others' probability of action 0 cannot hold at a rational q only by accident, so check
+  // whatever comes out: exact certificate implies zero regret, else a small bound.
+  NormalFormGame<double> g({2, 2, 2});
+  for (std::size_t k = 0; k < 8; ++k) {
+    const auto a = g.profile(k);
+    for (int p = 0; p < 3; ++p) {
+      const int o1 = a[(p + 1) % 3], o2 = a[(p + 2) % 3];
+      g.payoff(k, p) = a[p] == 0 ? (o1 == 0 && o2 == 0 ? 1 : 0) : (o1 + o2 == 1 ? 2 : 0);
+    }
+  }
+  NplayerSolver solver;
+  NplayerOptions opt;
+  opt.mixed_only = true;
+  const auto r = solver.solve(g, opt);
+  ASSERT_TRUE(r.found);
+  const auto c = certify(to_rational(g), r.strategies);
+  if (c.exact)
+    EXPECT_EQ(c.max_regret_bound, 0);
+  else
+    EXPECT_LE(c.max_regret_bound.get_d(), 1e-12);
+  for (const auto& s : c.profile) EXPECT_EQ(s[0] + s[1], 1);
+}
+
+TEST(NplayerSolver, RandomGamesVerifyByExactRegret) {
+  Rng rng(2026);
+  NplayerSolver solver;
+  int mixed = 0;
+  for (int t = 0; t < 600; ++t) {
+    const bool four = t % 3 == 2;
+    std::vector<int> a;
+    if (four)
+      a = {2 + int(rng.uniform_int(2)), 2 + int(rng.uniform_int(2)), 2, 2 + int(rng.uniform_int(2))};
+    else
+      a = {2 + int(rng.uniform_int(4)), 2 + int(rng.uniform_int(4)), 2 + int(rng.uniform_int(3))};
+    const auto g = random_game(rng, a, t % 2 == 1);
+    NplayerOptions opt;
+    opt.mixed_only = t % 4 >= 2;  // half the games skip the pure pass
+    const auto r = solver.solve(g, opt);
+    ASSERT_TRUE(r.found) << "game " << t << "\n" << to_nfg(g);
+    if (!r.pure) ++mixed;
+    const double bound = exact_max_regret(g, r.strategies);
+    EXPECT_LE(bound, 1e-9 * range_of(g)) << "game " << t << "\n" << to_nfg(g);
+    EXPECT_TRUE(is_nash(g, r.strategies, 1e-9 * range_of(g)));
+    const auto u = expected_payoffs(g, r.strategies);
+    for (std::size_t p = 0; p < u.size(); ++p) EXPECT_NEAR(u[p], r.payoffs[p], 1e-12);
+  }
+  EXPECT_GT(mixed, 200);  // the mixed path is what this test is about
+}
+
+TEST(NplayerSolver, TwoPlayersAgreeWithTheExactEnumeration) {
+  Rng rng(7);
+  NplayerSolver solver;
+  for (int t = 0; t < 300; ++t) {
+    const bool binary = t % 2 == 1;
+    const auto g = random_game(rng, {2 + int(rng.uniform_int(4)), 2 + int(rng.uniform_int(4))}, binary);
+    NplayerOptions opt;
+    opt.mixed_only = true;
+    const auto r = solver.solve(g, opt);
+    ASSERT_TRUE(r.found) << to_nfg(g);
+    EXPECT_LE(exact_max_regret(g, r.strategies), 1e-9 * range_of(g)) << to_nfg(g);
+    if (binary) continue;  // degenerate games have equilibria that are not extreme
+    // A nondegenerate game's equilibria are isolated and all extreme: the found one is one of them.
+    const auto all = extreme_equilibria(to_bimatrix(to_rational(g)));
+    bool matched = false;
+    for (const auto& e : all) {
+      bool same = true;
+      for (int p = 0; p < 2 && same; ++p)
+        for (std::size_t k = 0; k < e.strategies[p].size() && same; ++k)
+          same = std::abs(e.strategies[p][k].get_d() - r.strategies[p][k]) < 1e-9;
+      matched = matched || same;
+    }
+    EXPECT_TRUE(matched) << to_nfg(g);
+  }
+}
+
+TEST(NplayerSolver, TrivialShapes) {
+  NplayerSolver solver;
+  NormalFormGame<double> one({1, 1, 1});
+  const auto r = solver.solve(one);
+  ASSERT_TRUE(r.found);
+  EXPECT_TRUE(r.pure);
+  NormalFormGame<double> flat({3, 1, 2});  // all payoffs 0: every profile is an equilibrium
+  NplayerOptions opt;
+  opt.mixed_only = true;
+  const auto f = solver.solve(flat, opt);
+  ASSERT_TRUE(f.found);
+  EXPECT_EQ(f.max_regret, 0);
+}
+
+}  // namespace
+}  // namespace nashgrid

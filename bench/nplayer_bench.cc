@@ -107,8 +107,18 @@ void BM_BaselinePureThenSupportSearch(benchmark::State& st) {
 }
 
 // Arguments: players, actions per player (and for the baseline, how many games).
-BENCHMARK(BM_NplayerSolver)->Args({3, 4})->Args({3, 6})->Args({4, 4})->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK(BM_NplayerSolverMixed)->Args({3, 4})->Args({3, 6})->Args({4, 4})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_NplayerSolver)
+    ->Args({3, 4})
+    ->Args({3, 6})
+    ->Args({4, 4})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_NplayerSolverMixed)
+    ->Args({3, 4})
+    ->Args({3, 6})
+    ->Args({4, 4})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(BM_BaselinePureThenSupportSearch)
     ->Args({3, 4, 200})
     ->Args({3, 6, 20})

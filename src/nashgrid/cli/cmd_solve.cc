@@ -206,12 +206,14 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
       opt.mixed_only = true;
       const NplayerResult r = solver.solve(gd, opt);
       if (!r.found)
-        throw SolverError(fmt::format("simplicial subdivision found no profile within the regret tolerance "
-                                      "(smallest regret {:.3g} after {} restarts)",
-                                      r.max_regret, r.restarts));
+        throw SolverError(
+            fmt::format("simplicial subdivision found no profile within the regret tolerance "
+                        "(smallest regret {:.3g} after {} restarts)",
+                        r.max_regret, r.restarts));
       const NplayerCertificate c = certify(g, r.strategies);
       if (a.exact)
-        add_profiles(std::vector{Equilibrium<Rational>{c.profile, expected_payoffs(g, c.profile)}}, "NE", out);
+        add_profiles(std::vector{Equilibrium<Rational>{c.profile, expected_payoffs(g, c.profile)}}, "NE",
+                     out);
       else
         add_profiles(std::vector{Equilibrium<double>{r.strategies, r.payoffs}}, "NE", out);
       add_certificate(g, r.strategies, a.exact, out);

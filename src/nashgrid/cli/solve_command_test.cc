@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -53,12 +54,11 @@ TEST(SolveCommand, ThreePlayersBySimplicialSubdivisionWithACertificate) {
   // (see nplayer_solver_test.cc): the certificate is exact.
   auto r = run(data("three_player_cycle.nfg"));
   EXPECT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("# certificate: exact equilibrium NE,1/2,1/2,1/2,1/2,1/2,1/2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("# certificate: exact equilibrium NE,1/2,1/2,1/2,1/2,1/2,1/2"), std::string::npos)
+      << r.out;
   r = run(data("three_player_cycle.nfg") + " --method simpdiv --exact");
   EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "NE,1/2,1/2,1/2,1/2,1/2,1/2");
-  // Each player: 1 if it plays 0 and both others do, 2 if it plays 1 and exactly one other
-  // does. With q the others' probability of 0, indifference is q^2 = 4 q (1 - q), q = 4/5 for
-  // all: rational. Shifted to the right of a pure start, the JSON says which certificate.
+  // The JSON says which certificate it is.
   r = run(data("three_player_cycle.nfg") + " --method simpdiv --format json");
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["certificate"]["kind"], "exact");
@@ -67,16 +67,21 @@ TEST(SolveCommand, ThreePlayersBySimplicialSubdivisionWithACertificate) {
 }
 
 TEST(SolveCommand, ThreePlayersIrrationalEquilibriumIsAnEpsilonCertificate) {
-  // Player p gets its own action index times ... (tests/data/nfg/three_player_irrational.nfg):
-  // the only mixed equilibria solve a quadratic with irrational roots, so the solver's doubles
-  // are certified by exact regret bounds, each below 1e-9 of the payoff range.
+  // A random 2x2x2 game with integer payoffs 0..9 and no pure equilibrium: its fully mixed
+  // equilibria solve quadratics: here the only one in the cube has player 1 play its first
+  // action with probability (445 - 2 sqrt(3397)) / 759 (the indifference conditions solved by
+  // hand with a computer algebra system), so the solver's doubles are certified by exact
+  // bounds on the regrets, each far below 1e-9 of the payoff range.
   const auto r = run(data("three_player_irrational.nfg") + " --method simpdiv --format json");
   EXPECT_EQ(r.code, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["certificate"]["kind"], "epsilon") << r.out;
+  EXPECT_NEAR(j["equilibria"][0]["strategies"][0][0].get<double>(), (445 - 2 * std::sqrt(3397.0)) / 759,
+              1e-12);
   for (const auto& b : j["certificate"]["regret_bound_double"]) EXPECT_LE(b.get<double>(), 1e-9);
   const auto t = run(data("three_player_irrational.nfg"));
-  EXPECT_NE(t.out.find("# certificate: epsilon-equilibrium, regret of each player at most"), std::string::npos)
+  EXPECT_NE(t.out.find("# certificate: epsilon-equilibrium, regret of each player at most"),
+            std::string::npos)
       << t.out;
 }
 

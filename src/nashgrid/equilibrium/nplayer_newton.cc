@@ -12,8 +12,8 @@ std::vector<int> action_offsets(const std::vector<int>& num_actions) {
   return off;
 }
 
-void deviation_values(const NormalFormGame<double>& game, const std::vector<int>& off, std::span<const double> s,
-                      std::span<double> u) {
+void deviation_values(const NormalFormGame<double>& game, const std::vector<int>& off,
+                      std::span<const double> s, std::span<double> u) {
   const int n = game.num_players();
   std::fill(u.begin(), u.end(), 0.0);
   const double* pay = game.payoffs().data();
@@ -96,8 +96,9 @@ bool gauss_solve(std::vector<double>& a, std::vector<double>& b, int n) {
 
 }  // namespace
 
-bool support_newton(const NormalFormGame<double>& game, const std::vector<int>& off, const std::vector<char>& support,
-                    std::vector<double>& s, double range, const NewtonOptions& opt) {
+bool support_newton(const NormalFormGame<double>& game, const std::vector<int>& off,
+                    const std::vector<char>& support, std::vector<double>& s, double range,
+                    const NewtonOptions& opt) {
   const int n = game.num_players();
   if (n > 32) return false;
   // Variables: the supported probabilities (in flat order), then v_0..v_{n-1}.
@@ -118,7 +119,8 @@ bool support_newton(const NormalFormGame<double>& game, const std::vector<int>& 
     double sum = 0;
     for (int a : acts[p]) sum += std::max(0.0, s[off[p] + a]);
     for (int a : acts[p])
-      z[var[off[p] + a]] = sum > 0 ? std::max(0.0, s[off[p] + a]) / sum : 1.0 / static_cast<double>(acts[p].size());
+      z[var[off[p] + a]] =
+          sum > 0 ? std::max(0.0, s[off[p] + a]) / sum : 1.0 / static_cast<double>(acts[p].size());
   }
   std::vector<std::size_t> stride(n, 1);
   for (int p = n - 1; p > 0; --p) stride[p - 1] = stride[p] * static_cast<std::size_t>(game.num_actions(p));
@@ -199,7 +201,8 @@ bool support_newton(const NormalFormGame<double>& game, const std::vector<int>& 
       for (int r = 0; r < m; ++r)
         for (int c = 0; c < m; ++c) {
           double v = 0;
-          for (int k = 0; k < m; ++k) v += j[static_cast<std::size_t>(k) * m + r] * j[static_cast<std::size_t>(k) * m + c];
+          for (int k = 0; k < m; ++k)
+            v += j[static_cast<std::size_t>(k) * m + r] * j[static_cast<std::size_t>(k) * m + c];
           a[static_cast<std::size_t>(r) * m + c] = v;
         }
       for (int r = 0; r < m; ++r) {

@@ -27,8 +27,8 @@ void deviation_values(const NormalFormGame<double>& game, const std::vector<int>
 
 // Max over players of (best deviation - expected payoff); also each player's in `per_player`
 // when it is not empty. `u` is a scratch of the profile's size.
-double max_regret(const NormalFormGame<double>& game, const std::vector<int>& offsets, std::span<const double> s,
-                  std::span<double> u, std::span<double> per_player = {});
+double max_regret(const NormalFormGame<double>& game, const std::vector<int>& offsets,
+                  std::span<const double> s, std::span<double> u, std::span<double> per_player = {});
 
 // Projects y (k entries) onto {x >= 0, sum x = 1} in place; `scratch` has room for k.
 void project_to_simplex(double* y, int k, double* scratch);

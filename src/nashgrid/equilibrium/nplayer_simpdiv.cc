@@ -77,8 +77,8 @@ bool SimplicialSubdivision::refactor() {
   return true;
 }
 
-SimplicialPath SimplicialSubdivision::run(const NormalFormGame<double>& game, const std::vector<double>& start,
-                                          double delta, long max_pivots) {
+SimplicialPath SimplicialSubdivision::run(const NormalFormGame<double>& game,
+                                          const std::vector<double>& start, double delta, long max_pivots) {
   SimplicialPath out;
   game_ = &game;
   n_ = game.num_players();

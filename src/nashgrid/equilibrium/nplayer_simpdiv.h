@@ -25,9 +25,9 @@
 namespace nashgrid::nplayer {
 
 struct SimplicialPath {
-  bool ended = false;      // reached level 1 (false: pivot budget spent or numerical breakdown)
-  long pivots = 0;         // pivots of this run
-  std::vector<double> s;   // the approximate fixed point as a flat mixed profile
+  bool ended = false;     // reached level 1 (false: pivot budget spent or numerical breakdown)
+  long pivots = 0;        // pivots of this run
+  std::vector<double> s;  // the approximate fixed point as a flat mixed profile
 };
 
 class SimplicialSubdivision {
@@ -46,10 +46,10 @@ class SimplicialSubdivision {
   std::vector<int> off_;
   int n_ = 0, d_ = 0;
   double delta_ = 0, alpha_ = 0;
-  std::vector<double> origin_, v_;               // grid origin and start, reduced coordinates
-  std::vector<int> y0_, perm_, slot_of_pos_;     // Freudenthal simplex: base vertex, order
-  std::vector<std::vector<int>> slot_vertex_;    // basic vertices by basis slot
-  std::vector<double> b_, binv_;                 // basis columns (1, label) by slot, inverse
+  std::vector<double> origin_, v_;             // grid origin and start, reduced coordinates
+  std::vector<int> y0_, perm_, slot_of_pos_;   // Freudenthal simplex: base vertex, order
+  std::vector<std::vector<int>> slot_vertex_;  // basic vertices by basis slot
+  std::vector<double> b_, binv_;               // basis columns (1, label) by slot, inverse
   std::vector<double> x_, s_, fs_, u_, scratch_, col_, dir_;
 };
 

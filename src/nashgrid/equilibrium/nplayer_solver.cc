@@ -82,8 +82,7 @@ NplayerResult NplayerSolver::solve(const NormalFormGame<double>& game, const Npl
     if (!path.ended) {
       // Breakdown (or budget): move the start a little towards the centroid and refine.
       for (int p = 0; p < n; ++p)
-        for (int a = off[p]; a < off[p + 1]; ++a)
-          start[a] = 0.9 * start[a] + 0.1 / game.num_actions(p);
+        for (int a = off[p]; a < off[p + 1]; ++a) start[a] = 0.9 * start[a] + 0.1 / game.num_actions(p);
       delta /= 2;
       continue;
     }
@@ -138,7 +137,8 @@ Rational best_rational(double x, long max_den) {
 
 }  // namespace
 
-NplayerCertificate certify(const NormalFormGame<Rational>& game, const std::vector<std::vector<double>>& strategies) {
+NplayerCertificate certify(const NormalFormGame<Rational>& game,
+                           const std::vector<std::vector<double>>& strategies) {
   NplayerCertificate c;
   const int n = game.num_players();
   if (static_cast<int>(strategies.size()) != n) throw Error("certify: wrong number of players");
@@ -152,7 +152,8 @@ NplayerCertificate certify(const NormalFormGame<Rational>& game, const std::vect
         q[p].push_back(best_rational(std::max(0.0, v), max_den));
         sum += q[p].back();
       }
-      if (sum <= 0) ok = false;
+      if (sum <= 0)
+        ok = false;
       else
         for (auto& v : q[p]) v /= sum;
     }

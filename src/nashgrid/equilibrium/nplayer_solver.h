@@ -23,22 +23,22 @@
 namespace nashgrid {
 
 struct NplayerOptions {
-  bool mixed_only = false;    // skip the pure pass (ask for a mixed, possibly pure, profile)
-  double tolerance = 1e-9;    // regret tolerance, relative to the game's payoff range
-  int max_restarts = 40;      // mesh 1/4 halved at each restart: 40 reach ~1e-13
-  long max_pivots = 200000;   // per restart
+  bool mixed_only = false;   // skip the pure pass (ask for a mixed, possibly pure, profile)
+  double tolerance = 1e-9;   // regret tolerance, relative to the game's payoff range
+  int max_restarts = 40;     // mesh 1/4 halved at each restart: 40 reach ~1e-13
+  long max_pivots = 200000;  // per restart
   double initial_mesh = 0.25;
 };
 
 struct NplayerResult {
   bool found = false;
-  bool pure = false;           // from the pure pass
+  bool pure = false;  // from the pure pass
   std::vector<std::vector<double>> strategies;
   std::vector<double> payoffs;
-  double max_regret = 0;       // in payoff units, computed in doubles
-  int restarts = 0;            // simplicial runs
-  long pivots = 0;             // over all runs
-  bool newton = false;         // polished by Newton on a support
+  double max_regret = 0;  // in payoff units, computed in doubles
+  int restarts = 0;       // simplicial runs
+  long pivots = 0;        // over all runs
+  bool newton = false;    // polished by Newton on a support
 };
 
 class NplayerSolver {
@@ -57,11 +57,12 @@ class NplayerSolver {
 
 // What is exactly true of a profile found in doubles, for the exact game.
 struct NplayerCertificate {
-  bool exact = false;                       // `profile` is an exact equilibrium
+  bool exact = false;                          // `profile` is an exact equilibrium
   std::vector<std::vector<Rational>> profile;  // rational, each player's probabilities sum to 1
-  std::vector<Rational> regret_bound;       // exact regret of `profile` per player (0 if exact)
+  std::vector<Rational> regret_bound;          // exact regret of `profile` per player (0 if exact)
   Rational max_regret_bound;
 };
-NplayerCertificate certify(const NormalFormGame<Rational>& game, const std::vector<std::vector<double>>& strategies);
+NplayerCertificate certify(const NormalFormGame<Rational>& game,
+                           const std::vector<std::vector<double>>& strategies);
 
 }  // namespace nashgrid

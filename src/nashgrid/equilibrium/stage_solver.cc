@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
@@ -105,7 +105,8 @@ std::string write_unsolved(const NormalFormGame<double>& g) {
 void StageSolver::solve_nplayer(std::span<const int> num_actions, std::span<const double> payoffs,
                                 std::span<double> strategies, std::span<double> values, double tol) {
   Workspace& w = *ws_;
-  if (!std::equal(num_actions.begin(), num_actions.end(), w.game.num_actions().begin(), w.game.num_actions().end()))
+  if (!std::equal(num_actions.begin(), num_actions.end(), w.game.num_actions().begin(),
+                  w.game.num_actions().end()))
     w.game = NormalFormGame<double>(std::vector<int>(num_actions.begin(), num_actions.end()));
   std::copy(payoffs.begin(), payoffs.end(), w.game.payoffs().begin());
   const NormalFormGame<double>& g = w.game;
@@ -125,8 +126,7 @@ void StageSolver::solve_nplayer(std::span<const int> num_actions, std::span<cons
     NplayerOptions opt;
     opt.mixed_only = true;
     const NplayerResult r = w.nplayer.solve(g, opt);
-    if (!r.found)
-    {
+    if (!r.found) {
       char what[160];
       std::snprintf(what, sizeof what,
                     "StageSolver: no equilibrium of the %d-player stage game verified (smallest regret %.3g "

@@ -78,7 +78,8 @@ bool SimplicialSubdivision::refactor() {
 }
 
 SimplicialPath SimplicialSubdivision::run(const NormalFormGame<double>& game,
-                                          const std::vector<double>& start, double delta, long max_pivots) {
+                                          const std::vector<double>& start, double delta, double step,
+                                          long max_pivots) {
   SimplicialPath out;
   game_ = &game;
   n_ = game.num_players();
@@ -86,7 +87,7 @@ SimplicialPath SimplicialSubdivision::run(const NormalFormGame<double>& game,
   d_ = off_[n_] - n_;
   delta_ = delta;
   const auto [lo, hi] = std::minmax_element(game.payoffs().begin(), game.payoffs().end());
-  alpha_ = *hi - *lo > 0 ? 1.0 / (*hi - *lo) : 1.0;
+  alpha_ = step / (*hi - *lo > 0 ? *hi - *lo : 1.0);
   const int m = d_ + 1;  // rows of the basis
   int maxk = 1;
   for (int p = 0; p < n_; ++p) maxk = std::max(maxk, game.num_actions(p));

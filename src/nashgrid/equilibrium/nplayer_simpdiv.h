@@ -8,7 +8,7 @@
 // each player's first m_p - 1 probabilities.
 //
 // The map whose fixed points are the Nash equilibria is the projection map
-// F(s)_p = proj_simplex(s_p + u_p(., s_-p) / range) (Gul, Pearce & Stacchetti 1993), extended
+// F(s)_p = proj_simplex(s_p + step * u_p(., s_-p) / range) (Gul, Pearce & Stacchetti 1993), extended
 // to all of R^D through the Euclidean retraction onto the product of simplices. At level t = 0
 // the labels are x - v, whose only zero is the start v; at t = 1 they are x - F(x). The path
 // leaves the start facet, never returns to level 0, stays bounded (every zero of the homotopy
@@ -33,9 +33,9 @@ struct SimplicialPath {
 class SimplicialSubdivision {
  public:
   // One run of the homotopy from the flat profile `start` with mesh `delta` (in probability
-  // units), at most `max_pivots` pivots.
+  // units), the projection map's step `step` / payoff range, at most `max_pivots` pivots.
   SimplicialPath run(const NormalFormGame<double>& game, const std::vector<double>& start, double delta,
-                     long max_pivots);
+                     double step, long max_pivots);
 
  private:
   void label(const std::vector<int>& vertex, double* out);

@@ -59,6 +59,7 @@ NplayerResult NplayerSolver::solve(const NormalFormGame<double>& game, const Npl
     for (int a = off[p]; a < off[p + 1]; ++a) start[a] = 1.0 / game.num_actions(p);
   std::vector<double> best_s, trial, fs(off[n]), scratch(off[n]);
   std::vector<char> support(off[n]);
+  std::vector<std::vector<char>> tried;
   double best = INFINITY, delta = opt.initial_mesh;
   auto consider = [&](const std::vector<double>& s) {
     const double r = max_regret(game, off, s, u);
@@ -76,7 +77,7 @@ NplayerResult NplayerSolver::solve(const NormalFormGame<double>& game, const Npl
     return false;
   };
   for (int restart = 0; restart < opt.max_restarts; ++restart) {
-    const SimplicialPath path = simpdiv_.run(game, start, delta, opt.max_pivots);
+    const SimplicialPath path = simpdiv_.run(game, start, delta, opt.step, opt.max_pivots);
     ++res.restarts;
     res.pivots += path.pivots;
     if (!path.ended) {
@@ -88,19 +89,43 @@ NplayerResult NplayerSolver::solve(const NormalFormGame<double>& game, const Npl
     }
     const std::vector<double>& s = path.s;
     if (consider(s)) return finish(best_s, best);
-    // Support guesses: the best replies of the projection map at s, then the actions s plays
-    // with probability above the mesh.
+    // Support guesses, each tried once: the support of the projection map's image of s (for
+    // a few step lengths), the actions s plays with probability above a fraction of the mesh,
+    // and the near-best replies to s.
     deviation_values(game, off, s, u);
-    fs = s;
-    for (int p = 0; p < n; ++p) {
-      for (int a = off[p]; a < off[p + 1]; ++a) fs[a] += u[a] / range;
-      project_to_simplex(&fs[off[p]], off[p + 1] - off[p], scratch.data());
+    tried.clear();
+    auto guess = [&](auto&& in) {
+      for (int p = 0; p < n; ++p) {
+        bool any = false;
+        for (int a = off[p]; a < off[p + 1]; ++a) any |= (support[a] = in(p, a)) != 0;
+        if (!any) return false;
+      }
+      if (std::find(tried.begin(), tried.end(), support) != tried.end()) return false;
+      tried.push_back(support);
+      return try_support(s);
+    };
+    bool done = false;
+    for (double step : {1.0, 4.0, 0.25}) {
+      fs = s;
+      for (int p = 0; p < n; ++p) {
+        for (int a = off[p]; a < off[p + 1]; ++a) fs[a] += step * u[a] / range;
+        project_to_simplex(&fs[off[p]], off[p + 1] - off[p], scratch.data());
+      }
+      if ((done = guess([&](int, int a) { return fs[a] > 0; }))) break;
     }
-    for (int a = 0; a < off[n]; ++a) support[a] = fs[a] > 0;
-    if (try_support(s)) return finish(best_s, best);
-    std::vector<char> first = support;
-    for (int a = 0; a < off[n]; ++a) support[a] = s[a] > delta;
-    if (support != first && try_support(s)) return finish(best_s, best);
+    for (double frac : {1.0, 0.25}) {
+      if (done) break;
+      done = guess([&](int, int a) { return s[a] > frac * delta; });
+    }
+    for (double gap : {0.5, 0.125}) {
+      if (done) break;
+      done = guess([&](int p, int a) {
+        double mx = -INFINITY;
+        for (int b = off[p]; b < off[p + 1]; ++b) mx = std::max(mx, u[b]);
+        return u[a] >= mx - gap * delta * range;
+      });
+    }
+    if (done) return finish(best_s, best);
     start = s;
     delta /= 2;
   }

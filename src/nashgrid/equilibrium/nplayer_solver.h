@@ -25,9 +25,10 @@ namespace nashgrid {
 struct NplayerOptions {
   bool mixed_only = false;   // skip the pure pass (ask for a mixed, possibly pure, profile)
   double tolerance = 1e-9;   // regret tolerance, relative to the game's payoff range
-  int max_restarts = 40;     // mesh 1/4 halved at each restart: 40 reach ~1e-13
+  int max_restarts = 40;     // the mesh halved at each restart: 40 reach ~1e-12
   long max_pivots = 200000;  // per restart
-  double initial_mesh = 0.25;
+  double initial_mesh = 0.5;
+  double step = 4;  // the projection map's step, in units of 1 / payoff range
 };
 
 struct NplayerResult {

@@ -13,6 +13,7 @@
 #include "nashgrid/equilibrium/linear_programs.h"
 #include "nashgrid/equilibrium/nfg_io.h"
 #include "nashgrid/equilibrium/normal_form.h"
+#include "nashgrid/equilibrium/nplayer_solver.h"
 #include "nashgrid/equilibrium/nplayer_support.h"
 #include "nashgrid/equilibrium/pure.h"
 #include "nashgrid/equilibrium/selection.h"

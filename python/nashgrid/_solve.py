@@ -13,7 +13,7 @@ from . import _nashgrid
 
 Number = Union[Fraction, float]
 
-METHODS = ("lh", "all", "support", "pure", "minimax", "ce", "cce")
+METHODS = ("lh", "all", "support", "pure", "minimax", "ce", "cce", "simpdiv")
 
 
 def _text(x: Any) -> str:
@@ -28,11 +28,15 @@ def _show(values: Sequence[Any]) -> str:
 class Equilibrium:
     """A mixed-strategy Nash equilibrium: ``strategies[p][a]`` is player p's probability of
     action a, ``payoffs[p]`` player p's expected payoff. Numbers are ``Fraction`` when the
-    method solved exactly, else ``float``. ``value`` is the zero-sum value (method minimax)."""
+    method solved exactly, else ``float``. ``value`` is the zero-sum value (method minimax);
+    ``certificate`` what is exactly true of a simpdiv result: ``kind`` "exact" (``profile``, in
+    Fractions, is an exact equilibrium) or "epsilon" (``regret_bound[p]`` bounds player p's
+    regret of ``profile`` exactly)."""
 
     strategies: Tuple[Tuple[Number, ...], ...]
     payoffs: Tuple[Number, ...]
     value: Optional[Number] = None
+    certificate: Optional[dict] = None
 
     def __repr__(self) -> str:
         s = "[" + ", ".join(_show(x) for x in self.strategies) + "]"
@@ -94,14 +98,15 @@ def _result(raw: dict, shape: Optional[List[int]]) -> list:
             out.append(CorrelatedEquilibrium(d, tuple(pay)))
         return out
     value = raw.get("value")
+    cert = raw.get("certificate")
     return [
-        Equilibrium(tuple(tuple(s) for s in st), tuple(pay), value) for st, pay in raw["equilibria"]
+        Equilibrium(tuple(tuple(s) for s in st), tuple(pay), value, cert) for st, pay in raw["equilibria"]
     ]
 
 
 def solve(
     *payoffs: Any,
-    method: str = "lh",
+    method: Optional[str] = None,
     label: int = 0,
     objective: str = "utilitarian",
     exact: Optional[bool] = None,
@@ -114,23 +119,24 @@ def solve(
     ``.nfg`` file. Entries may be ints, ``Fraction``s, floats (read as their shortest decimal,
     0.1 = 1/10) or text ("1/3").
 
-    method: ``lh`` (Lemke-Howson from ``label``: 0..m-1 row actions, m..m+n-1 column
-    actions), ``all`` (every extreme equilibrium), ``support`` (support enumeration; for more
+    method (default lh for two players, simpdiv for more): ``lh`` (Lemke-Howson from
+    ``label``: 0..m-1 row actions, m..m+n-1 column actions), ``all`` (every extreme equilibrium), ``support`` (support enumeration; for more
     than two players a floating-point search), ``pure``, ``minimax`` (zero-sum on player 1's
     payoffs), ``ce``, ``cce`` (joint distributions; ``objective`` utilitarian, egalitarian,
-    republican or libertarian).
+    republican or libertarian), ``simpdiv`` (one equilibrium of any number of players by
+    simplicial subdivision, in floating point, with an exact ``certificate``).
 
     exact: None (default) gives ``Fraction``s wherever the method is exact (lh, all, pure, and
     support for two players) and floats otherwise; False rounds exact results once to the
     nearest float, as the command does without --exact; True refuses the floating-point
-    methods. ``max_memory`` (MiB, 0 = no limit) bounds method ``all``.
+    methods (for simpdiv it gives the certified rational profile). ``max_memory`` (MiB, 0 = no limit) bounds method ``all``.
 
     Returns a list of ``Equilibrium`` (``CorrelatedEquilibrium`` for ce and cce). Bad input
     raises ``nashgrid.InputError`` with the command's message.
     """
     if len(payoffs) == 0:
         raise TypeError("solve() needs the payoff arrays or the path of an .nfg file")
-    common = (method, int(label), objective, exact, int(max_memory))
+    common = (method or "", int(label), objective, exact, int(max_memory))
     if len(payoffs) == 1 and isinstance(payoffs[0], (str, os.PathLike)):
         raw = _nashgrid.solve_nfg(os.fspath(payoffs[0]), *common)
     else:

@@ -10,6 +10,7 @@
 #include "nashgrid/equilibrium/lemke_howson.h"
 #include "nashgrid/equilibrium/linear_programs.h"
 #include "nashgrid/equilibrium/nfg_io.h"
+#include "nashgrid/equilibrium/nplayer_solver.h"
 #include "nashgrid/equilibrium/nplayer_support.h"
 #include "nashgrid/equilibrium/pure.h"
 #include "nashgrid/equilibrium/reverse_search.h"
@@ -63,7 +64,7 @@ Bimatrix<Rational> two_players(const NormalFormGame<Rational>& g, const std::str
   if (g.num_players() != 2)
     throw InputError(SourceLocation{"", 0, 0, "method"},
                      "method '" + method + "' needs a two-player game; this one has " +
-                         std::to_string(g.num_players()) + " players (use pure or support)");
+                         std::to_string(g.num_players()) + " players (use simpdiv, pure or support)");
   return to_bimatrix(g);
 }
 
@@ -78,15 +79,18 @@ CeObjective objective_of(const std::string& s) {
 
 // What a method returns: {"kind": "nash" | "correlated", "exact": bool, "equilibria": [...],
 // "value": minimax value (minimax only)}; correlated ones as (distribution, payoffs).
-py::dict solve_game(const NormalFormGame<Rational>& g, const std::string& m, int label,
+py::dict solve_game(const NormalFormGame<Rational>& g, const std::string& method, int label,
                     const std::string& objective, py::object exact_arg, std::size_t max_memory_mib) {
+  // The command's default: lh for two players, simpdiv for more.
+  const std::string m = !method.empty() ? method : g.num_players() == 2 ? "lh" : "simpdiv";
   const bool lp = m == "minimax" || m == "ce" || m == "cce";
   const bool n_support = m == "support" && g.num_players() != 2;
-  if (!(m == "lh" || m == "all" || m == "support" || m == "pure" || lp))
+  if (!(m == "lh" || m == "all" || m == "support" || m == "pure" || m == "simpdiv" || lp))
     throw InputError({"", 0, 0, "method"},
-                     "'" + m + "' is not one of lh, all, support, pure, minimax, ce, cce");
-  // exact=None: exact wherever the method is.
-  const bool exact = exact_arg.is_none() ? !(lp || n_support) : exact_arg.cast<bool>();
+                     "'" + m + "' is not one of lh, all, support, pure, minimax, ce, cce, simpdiv");
+  // exact=None: exact wherever the method is (simpdiv computes in floating point; exact=True
+  // gives its certified rational profile).
+  const bool exact = exact_arg.is_none() ? !(lp || n_support || m == "simpdiv") : exact_arg.cast<bool>();
   if (exact && lp)
     throw InputError(SourceLocation{"", 0, 0, "exact"},
                      "method '" + m + "' is solved in floating point only (an LP solver)");
@@ -142,6 +146,35 @@ py::dict solve_game(const NormalFormGame<Rational>& g, const std::string& m, int
       }
       out["equilibria"] = profiles(eqs);
     }
+  } else if (m == "simpdiv") {
+    NplayerResult r;
+    {
+      py::gil_scoped_release release;
+      NplayerSolver solver;
+      NplayerOptions opt;
+      opt.mixed_only = true;
+      r = solver.solve(gd, opt);
+    }
+    if (!r.found)
+      throw SolverError(
+          "simplicial subdivision found no profile within the regret tolerance (smallest regret " +
+          py::str(py::float_(r.max_regret)).cast<std::string>() + " after " + std::to_string(r.restarts) +
+          " restarts)");
+    const NplayerCertificate c = certify(g, r.strategies);
+    if (exact)
+      out["equilibria"] =
+          profiles(std::vector{Equilibrium<Rational>{c.profile, expected_payoffs(g, c.profile)}});
+    else
+      out["equilibria"] = profiles(std::vector{Equilibrium<double>{r.strategies, r.payoffs}});
+    py::dict cert;
+    cert["kind"] = c.exact ? "exact" : "epsilon";
+    py::list prof;
+    for (const auto& sp : c.profile) prof.append(fractions(sp));
+    cert["profile"] = prof;
+    cert["regret_bound"] = fractions(c.regret_bound);
+    out["certificate"] = cert;
+    out["restarts"] = r.restarts;
+    out["pivots"] = r.pivots;
   } else if (m == "pure") {
     out["equilibria"] = exact_or_rounded(pure_equilibria(g), exact);
   } else if (m == "minimax") {

@@ -228,13 +228,50 @@ def test_every_method_equals_the_command(tmp_path, seed):
                 assert ours[0].value == cli["value"]
 
 
+@pytest.mark.parametrize("seed", range(6))
+def test_simpdiv_finds_a_certified_equilibrium(seed):
+    game = three_player_game(100 + seed)
+    (e,) = nashgrid.solve(*game)  # the default for three players
+    (same,) = nashgrid.solve(*game, method="simpdiv")
+    assert (e.strategies, e.payoffs) == (same.strategies, same.payoffs)
+    assert all(isinstance(x, float) for s in e.strategies for x in s)
+    assert float(regret(game, [[Fraction(x) for x in s] for s in e.strategies])) <= 1e-6
+    c = e.certificate
+    assert c["kind"] in ("exact", "epsilon")
+    # the certificate's rational profile: its exact regret (computed here) is what it states
+    profile = c["profile"]
+    assert all(sum(s) == 1 for s in profile)
+    for p in range(3):
+        base = expected(game, profile, p)
+        best = max(
+            expected(game, [s if q != p else [1 if k == a else 0 for k in range(2)] for q, s in enumerate(profile)], p)
+            for a in range(2)
+        )
+        assert best - base == c["regret_bound"][p]
+    if c["kind"] == "exact":
+        assert regret(game, profile) == 0
+    (x,) = nashgrid.solve(*game, method="simpdiv", exact=True)
+    assert [list(s) for s in x.strategies] == profile
+    # two players too
+    A, B = random_bimatrix(random.Random(seed), 3, 3)
+    (b,) = nashgrid.solve(A, B, method="simpdiv")
+    assert float(regret((A, B), [[Fraction(v) for v in s] for s in b.strategies])) <= 1e-6
+
+
 def test_three_players_equal_the_command(tmp_path):
     game = three_player_game(3)
     path = write_nfg(tmp_path, "g3.nfg", *game)
-    for method, exact in (("pure", True), ("support", False), ("ce", False)):
+    for method, exact in (("pure", True), ("support", False), ("ce", False), ("simpdiv", False), ("simpdiv", True)):
         args = ["solve", str(path), "--method", method, "--format", "json"] + (["--exact"] if exact else [])
         cli = cli_json(*args)
-        ours = nashgrid.solve(str(path), method=method)
+        ours = nashgrid.solve(str(path), method=method, exact=exact)
+        if method == "simpdiv":
+            (e,) = ours
+            cert = cli["certificate"]
+            assert e.certificate["kind"] == cert["kind"]
+            assert [[str(x) for x in s] for s in e.certificate["profile"]] == cert["profile"]
+            if cert["kind"] == "epsilon":
+                assert [str(x) for x in e.certificate["regret_bound"]] == cert["regret_bound"]
         if method == "ce":
             assert ours[0].distribution.reshape(-1).tolist() == cli["distributions"][0]["distribution"]
         else:

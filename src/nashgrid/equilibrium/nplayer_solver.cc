@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/random.h"
 #include "nashgrid/equilibrium/nplayer_newton.h"
 #include "nashgrid/equilibrium/verify.h"
 
@@ -76,15 +77,28 @@ NplayerResult NplayerSolver::solve(const NormalFormGame<double>& game, const Npl
     res.newton = false;
     return false;
   };
-  for (int restart = 0; restart < opt.max_restarts; ++restart) {
-    const SimplicialPath path = simpdiv_.run(game, start, delta, opt.step, opt.max_pivots);
+  // Sequences of restarts: the first from the centroid with the given step; when a run spends
+  // its pivot budget (its start was far from an equilibrium and the finer mesh has far to go),
+  // a new sequence starts on the coarse mesh from another interior point, with another step
+  // of the projection map (another piecewise-linear approximation, another path).
+  static constexpr double kSteps[] = {1.0, 0.25, 4.0, 0.5, 2.0};
+  Rng rng(0x5eed);
+  int sequence = 0;
+  double step = opt.step;
+  long budget = opt.max_total_pivots;
+  for (int restart = 0; restart < opt.max_restarts && budget > 0; ++restart) {
+    const SimplicialPath path = simpdiv_.run(game, start, delta, step, std::min(opt.max_pivots, budget));
+    budget -= path.pivots;
     ++res.restarts;
     res.pivots += path.pivots;
     if (!path.ended) {
-      // Breakdown (or budget): move the start a little towards the centroid and refine.
-      for (int p = 0; p < n; ++p)
-        for (int a = off[p]; a < off[p + 1]; ++a) start[a] = 0.9 * start[a] + 0.1 / game.num_actions(p);
-      delta /= 2;
+      step = opt.step * kSteps[sequence++ % 5];
+      for (int p = 0; p < n; ++p) {
+        double sum = 0;
+        for (int a = off[p]; a < off[p + 1]; ++a) sum += start[a] = 0.2 + rng.uniform01();
+        for (int a = off[p]; a < off[p + 1]; ++a) start[a] /= sum;
+      }
+      delta = opt.initial_mesh;
       continue;
     }
     const std::vector<double>& s = path.s;

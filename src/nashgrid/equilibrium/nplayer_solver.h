@@ -1,7 +1,8 @@
 // One Nash equilibrium of an n-player normal-form game, by a method that always ends:
 //  1. the pure equilibria, exactly (nplayer_pure.h), linear in the number of profiles;
 //  2. if there is none (or a mixed one is asked for): simplicial subdivision with restarts
-//     (nplayer_simpdiv.h) from the centroid, the mesh halved at each restart;
+//     (nplayer_simpdiv.h) from the centroid, the mesh halved at each restart; a run that spends
+//     its pivot budget starts a new sequence from another (seeded) interior point;
 //  3. after each restart, Newton's method on the support the approximate fixed point points
 //     to (nplayer_newton.h), which turns an approximation into an equilibrium accurate to the
 //     last digits when the guessed support is right;
@@ -23,10 +24,11 @@
 namespace nashgrid {
 
 struct NplayerOptions {
-  bool mixed_only = false;   // skip the pure pass (ask for a mixed, possibly pure, profile)
-  double tolerance = 1e-9;   // regret tolerance, relative to the game's payoff range
-  int max_restarts = 40;     // the mesh halved at each restart: 40 reach ~1e-12
-  long max_pivots = 200000;  // per restart
+  bool mixed_only = false;          // skip the pure pass (ask for a mixed, possibly pure, profile)
+  double tolerance = 1e-9;          // regret tolerance, relative to the game's payoff range
+  int max_restarts = 400;           // over all sequences (the mesh halved at each restart of one)
+  long max_pivots = 20000;          // per restart
+  long max_total_pivots = 2000000;  // over all restarts: then found = false
   double initial_mesh = 0.5;
   double step = 4;  // the projection map's step, in units of 1 / payoff range
 };

@@ -150,6 +150,22 @@ TEST(NplayerSolver, TwoPlayersAgreeWithTheExactEnumeration) {
   }
 }
 
+TEST(NplayerSolver, GameWhoseFirstRestartsStallIsSolved) {
+  // Game 330 of bench/nplayer_bench.cc's 6x6x6 pool (seed 11): the restarts from the centroid
+  // reach a region of regret ~1e-4 from which finer meshes need ever more pivots; a new
+  // sequence from another start (after a run spends its budget) finds an equilibrium.
+  Rng rng(11);
+  NormalFormGame<double> g({6, 6, 6});
+  for (int k = 0; k <= 330; ++k)
+    for (double& x : g.payoffs()) x = k % 2 ? static_cast<double>(rng.uniform_int(2)) : rng.uniform01();
+  NplayerSolver solver;
+  NplayerOptions opt;
+  opt.mixed_only = true;
+  const auto r = solver.solve(g, opt);
+  ASSERT_TRUE(r.found) << r.max_regret;
+  EXPECT_LE(exact_max_regret(g, r.strategies), 1e-9 * range_of(g));
+}
+
 TEST(NplayerSolver, TrivialShapes) {
   NplayerSolver solver;
   NormalFormGame<double> one({1, 1, 1});

@@ -80,14 +80,16 @@ NplayerResult NplayerSolver::solve(const NormalFormGame<double>& game, const Npl
   // Sequences of restarts: the first from the centroid with the given step; when a run spends
   // its pivot budget (its start was far from an equilibrium and the finer mesh has far to go),
   // a new sequence starts on the coarse mesh from another interior point, with another step
-  // of the projection map (another piecewise-linear approximation, another path).
+  // of the projection map (another piecewise-linear approximation, another path), and four
+  // times the budget per run (some paths on a fine mesh are long, not lost).
   static constexpr double kSteps[] = {1.0, 0.25, 4.0, 0.5, 2.0};
   Rng rng(0x5eed);
   int sequence = 0;
   double step = opt.step;
   long budget = opt.max_total_pivots;
   for (int restart = 0; restart < opt.max_restarts && budget > 0; ++restart) {
-    const SimplicialPath path = simpdiv_.run(game, start, delta, step, std::min(opt.max_pivots, budget));
+    const SimplicialPath path = simpdiv_.run(game, start, delta, step,
+                                             std::min(opt.max_pivots << (2 * std::min(sequence, 8)), budget));
     budget -= path.pivots;
     ++res.restarts;
     res.pivots += path.pivots;

@@ -27,7 +27,7 @@ struct NplayerOptions {
   bool mixed_only = false;          // skip the pure pass (ask for a mixed, possibly pure, profile)
   double tolerance = 1e-9;          // regret tolerance, relative to the game's payoff range
   int max_restarts = 400;           // over all sequences (the mesh halved at each restart of one)
-  long max_pivots = 20000;          // per restart
+  long max_pivots = 20000;          // per restart of the first sequence (x4 per sequence)
   long max_total_pivots = 2000000;  // over all restarts: then found = false
   double initial_mesh = 0.5;
   double step = 4;  // the projection map's step, in units of 1 / payoff range

@@ -144,15 +144,6 @@ std::shared_ptr<Analysis> analyze(GamePtr game, const std::string& scenario, con
   return a;
 }
 
-py::dict nash_conv_dict(const NashConv& nc) {
-  py::dict d;
-  d["total"] = nc.total;
-  d["gain"] = nc.gain;
-  d["profile_value"] = nc.profile_value;
-  d["best_response_value"] = nc.best_response_value;
-  return d;
-}
-
 py::list exact_strategies(const std::vector<std::vector<Rational>>& st) {
   py::list out;
   for (const auto& s : st) out.append(fractions(s));

@@ -14,6 +14,10 @@
 #include "nashgrid/core/rational.h"
 #include "nashgrid/game/stochastic_game.h"
 
+namespace nashgrid {
+struct NashConv;  // analysis/best_response.h
+}  // namespace nashgrid
+
 namespace nashgrid::python {
 
 namespace py = pybind11;
@@ -23,6 +27,9 @@ void bind_solve(py::module_& m);
 void bind_scenario(py::module_& m);
 void bind_analyze(py::module_& m);
 void bind_train(py::module_& m);
+
+// NashConv as a dict: total, and per player gain, profile_value, best_response_value.
+py::dict nash_conv_dict(const NashConv& nc);
 
 // An exact number as a Python fractions.Fraction.
 py::object fraction(const Rational& q);

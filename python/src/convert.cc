@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "bindings.h"
+#include "nashgrid/analysis/best_response.h"
 #include "nashgrid/core/error.h"
 #include "nashgrid/equilibrium/reverse_search.h"
 
@@ -120,6 +121,15 @@ Rational to_rational(py::handle x, const std::string& field) {
   auto q = parse_rational(text);
   if (!q) throw InputError({"", 0, 0, field}, "'" + text + "' is not a number");
   return *q;
+}
+
+py::dict nash_conv_dict(const NashConv& nc) {
+  py::dict d;
+  d["total"] = nc.total;
+  d["gain"] = nc.gain;
+  d["profile_value"] = nc.profile_value;
+  d["best_response_value"] = nc.best_response_value;
+  return d;
 }
 
 }  // namespace nashgrid::python

@@ -183,13 +183,7 @@ void bind_train(py::module_& m) {
       .def_property_readonly("nash_conv",
                              [](const Training& t) -> py::object {
                                if (!t.result.nash_conv) return py::none();
-                               const NashConv& nc = *t.result.nash_conv;
-                               py::dict d;
-                               d["total"] = nc.total;
-                               d["gain"] = nc.gain;
-                               d["profile_value"] = nc.profile_value;
-                               d["best_response_value"] = nc.best_response_value;
-                               return d;
+                               return nash_conv_dict(*t.result.nash_conv);
                              })
       .def_property_readonly(
           "q",

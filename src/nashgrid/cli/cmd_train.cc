@@ -1,5 +1,6 @@
 // nashgrid train: one learning run on a scenario, with the paper's metrics, result files and
 // exact checkpoint / resume.
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 
@@ -8,6 +9,7 @@
 #include "nashgrid/cli/scenario_args.h"
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/interrupt.h"
 #include "nashgrid/experiment/batch.h"
 #include "nashgrid/experiment/episode_log.h"
 #include "nashgrid/experiment/progress.h"
@@ -54,6 +56,8 @@ void run_train(const TrainArgs& a) {
       log.step(s, joint, outcome);
       if (over) log.end_episode(truncated);
     });
+  // Temporaries that a killed run left beside its files (a checkpoint is megabytes).
+  if (!out.empty() && std::filesystem::is_directory(out)) remove_stale_temporaries(out);
   if (!a.resume.empty()) {
     std::filesystem::path ck = std::filesystem::path(a.resume) / kCheckpointFile;
     if (!std::filesystem::exists(ck))
@@ -65,7 +69,21 @@ void run_train(const TrainArgs& a) {
   ProgressBar bar("train " + a.learning.algo, total, !a.learning.quiet && ProgressBar::stderr_is_terminal());
   if (config.steps > 0) bar.add(run.steps_done());
   const std::int64_t chunk = every > 0 ? every : (1 << 14);
+  install_interrupt_handlers();
   while (!run.done()) {
+    if (const int sig = interrupt_signal()) {
+      bar.finish();
+      std::string msg = std::string(sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)") +
+                        " after " + std::to_string(run.steps_done()) + " steps";
+      if (!out.empty()) {
+        write_file_atomically(out / kCheckpointFile, run.checkpoint());
+        msg += "; checkpoint written to " + (out / kCheckpointFile).string() +
+               "; continue with the same command and --resume " + out.string();
+      } else {
+        msg += "; nothing saved (give --out DIR to keep a checkpoint on interruption)";
+      }
+      throw Interrupted(sig, msg);
+    }
     // Checkpoints fall on multiples of `every` steps, so an interrupted and a resumed run
     // write the same ones.
     std::int64_t step = every > 0 ? every - run.steps_done() % every : chunk;

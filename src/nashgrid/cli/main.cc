@@ -1,4 +1,6 @@
 // nashgrid: game-theoretic multi-robot motion on grids (see README.md).
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <vector>
@@ -6,6 +8,8 @@
 #include "nashgrid/cli/command.h"
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/interrupt.h"
+#include "nashgrid/core/text.h"
 
 namespace nashgrid::cli {
 
@@ -59,18 +63,31 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
+  } catch (const Interrupted& e) {
+    std::cerr << "nashgrid: " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const InputError& e) {
-    std::cerr << "nashgrid: error: " << e.what() << "\n";
+    // Input bytes in a message (an ESC sequence, a NUL, a newline) are escaped: one line, and
+    // nothing from a file drives the terminal.
+    std::cerr << "nashgrid: error: " << escape_control(e.what()) << "\n";
     return 2;
   } catch (const Error& e) {
-    std::cerr << "nashgrid: error: " << e.what() << "\n";
+    std::cerr << "nashgrid: error: " << escape_control(e.what()) << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "nashgrid: error: out of memory\n";
     return 3;
   } catch (const std::exception& e) {
-    std::cerr << "nashgrid: internal error: " << e.what() << "\n";
+    std::cerr << "nashgrid: internal error: " << escape_control(e.what()) << "\n";
     return 70;
+  }
+  // A result that did not reach stdout (a full disk, a closed pipe, /dev/full) is not a success.
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    const int err = errno;
+    std::cerr << "nashgrid: error: cannot write to standard output"
+              << (err ? std::string(": ") + std::strerror(err) : "") << "\n";
+    return 2;
   }
   return 0;
 }

@@ -2,15 +2,28 @@
 // renamed over it, so a reader (or a killed run) never sees half a file.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string_view>
 
 namespace nashgrid {
 
-// Writes `content` to `path` atomically, creating parent folders. Throws IoError.
+// Writes `content` to `path` atomically, creating parent folders. Throws IoError. A symlink is
+// resolved first (the file it points to is replaced, the link kept); a device or a pipe
+// (/dev/stdout, /dev/full, a FIFO) is written in place, since renaming over it would replace
+// the node; a folder is refused.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
-// Reads a whole file. Throws IoError naming the path.
-std::string read_file(const std::filesystem::path& path);
+// Removes the temporaries NAME.tmp.PID.N that a killed writer left in `dir` (those of live
+// processes other than this one are kept). Returns how many were removed.
+int remove_stale_temporaries(const std::filesystem::path& dir);
+
+// Inputs larger than this are refused (a typo such as `solve /dev/zero` must not read forever).
+inline constexpr std::size_t kMaxInputBytes = std::size_t{256} << 20;
+
+// Reads a whole file: a regular file, or a pipe (`<(...)`, /dev/stdin) read up to the limit.
+// Folders, devices (/dev/zero, /dev/urandom) and sockets are refused; so is anything longer
+// than max_bytes. Throws IoError naming the path.
+std::string read_file(const std::filesystem::path& path, std::size_t max_bytes = kMaxInputBytes);
 
 }  // namespace nashgrid

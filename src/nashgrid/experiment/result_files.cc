@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "nashgrid/core/atomic_file.h"
+#include "nashgrid/core/error.h"
 
 namespace nashgrid {
 
@@ -17,6 +18,23 @@ std::string number_text(double v) {
 }
 
 namespace {
+// A result file never holds an infinity or a NaN (which JSON would print as null, silently):
+// such a value means the computation broke, so the run stops with an error naming the field.
+void require_finite(const json& j, const std::string& file, const std::string& field) {
+  if (j.is_number_float()) {
+    const double v = j.get<double>();
+    if (!std::isfinite(v))
+      throw SolverError(file + ": the value of '" + (field.empty() ? "(top)" : field) + "' is not finite (" +
+                        number_text(v) + "); nothing was written");
+  } else if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      require_finite(*it, file, field.empty() ? it.key() : field + "." + it.key());
+  } else if (j.is_array()) {
+    for (std::size_t k = 0; k < j.size(); ++k)
+      require_finite(j[k], file, field + "[" + std::to_string(k) + "]");
+  }
+}
+
 // JSON has no NaN: a missing number is null.
 json jnum(double v) { return std::isnan(v) ? json(nullptr) : json(v); }
 
@@ -124,6 +142,7 @@ std::string summary_json(const StochasticGame& game, const TrainingResult& r, co
   j["mean_path_length"] = completed.count ? json(completed.mean_length) : json(nullptr);
   j["truncated_episodes"] = static_cast<std::int64_t>(r.episodes.size()) - completed.count;
   j["config"] = r.config.describe();
+  require_finite(j, "summary.json", "");
   return j.dump(2) + "\n";
 }
 
@@ -150,6 +169,7 @@ std::string q_json(const StochasticGame& game, const TrainingResult& r) {
     states.push_back(st);
   }
   j["states"] = states;
+  require_finite(j, "q.json", "");
   return j.dump(1) + "\n";
 }
 

@@ -24,7 +24,14 @@ class Parser {
   [[noreturn]] void fail(std::size_t at, const std::string& what) const {
     SourceLocation w = where_;
     if (w.column > 0) w.column += static_cast<int>(at);
-    throw InputError(w, what + " (in \"" + std::string(text_) + "\")");
+    // Long inputs are quoted around the offending character only.
+    std::string quoted(text_);
+    if (quoted.size() > 80) {
+      const std::size_t from = at > 40 ? at - 40 : 0;
+      quoted = (from > 0 ? "..." : "") + std::string(text_.substr(from, 80)) +
+               (from + 80 < text_.size() ? "..." : "");
+    }
+    throw InputError(w, what + " (in \"" + quoted + "\")");
   }
   void skip_space() {
     while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
@@ -64,9 +71,27 @@ class Parser {
       }
     }
   }
+  // Parentheses and unary signs recurse: a depth limit keeps a hostile or mistyped input
+  // ("((((...", "----...") from overflowing the stack.
+  struct Nesting {
+    Parser& p;
+    explicit Nesting(Parser& parser, std::size_t at) : p(parser) {
+      if (++p.depth_ > kMaxExpressionDepth)
+        p.fail(at, "expression nested deeper than " + std::to_string(kMaxExpressionDepth) + " levels");
+    }
+    ~Nesting() { --p.depth_; }
+  };
   Rational unary() {
-    if (accept('-')) return -unary();
-    if (accept('+')) return unary();
+    skip_space();
+    const std::size_t at = pos_;
+    if (accept('-')) {
+      Nesting nest(*this, at);
+      return -unary();
+    }
+    if (accept('+')) {
+      Nesting nest(*this, at);
+      return unary();
+    }
     return primary();
   }
   Rational primary() {
@@ -75,6 +100,7 @@ class Parser {
     std::size_t start = pos_;
     char c = text_[pos_];
     if (c == '(') {
+      Nesting nest(*this, pos_);
       ++pos_;
       Rational v = sum();
       if (!accept(')')) fail(pos_, "missing ')'");
@@ -113,6 +139,7 @@ class Parser {
   const std::map<std::string, Rational>& names_;
   const SourceLocation& where_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

@@ -12,6 +12,9 @@
 
 namespace nashgrid {
 
+// Parentheses and unary signs nest at most this deep (an InputError beyond).
+inline constexpr int kMaxExpressionDepth = 200;
+
 // Evaluates `text`; names resolve through `names`. On a syntax error, an unknown name or a
 // division by zero throws InputError at `where`, its column moved to the offending character
 // (where.column is the column of the text's first character; 0 keeps it unknown).

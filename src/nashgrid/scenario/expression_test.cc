@@ -46,5 +46,23 @@ TEST(Expression, ErrorsPointAtTheCharacter) {
   expect_error("2 3", 12, "unexpected '3'");
 }
 
+// 30,000 nested parentheses or signs used to overflow the stack (SIGSEGV): now a one-line
+// error at the first character beyond the limit, quoting only the text around it.
+TEST(Expression, NestingDepthIsLimited) {
+  const int deep = 30000;
+  expect_error(std::string(deep, '(') + "1/4" + std::string(deep, ')'), 10 + kMaxExpressionDepth,
+               "nested deeper than");
+  expect_error(std::string(deep, '-') + "1", 10 + kMaxExpressionDepth, "nested deeper than");
+  try {
+    eval(std::string(deep, '(') + "1" + std::string(deep, ')'));
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 200u);
+  }
+  // At the limit it still evaluates.
+  const int ok = kMaxExpressionDepth;
+  EXPECT_EQ(eval(std::string(ok, '(') + "1/4" + std::string(ok, ')')), Rational(1, 4));
+  EXPECT_EQ(eval(std::string(ok, '-') + "1"), 1);
+}
+
 }  // namespace
 }  // namespace nashgrid

@@ -3,11 +3,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <sstream>
 
 #include "nashgrid/core/atomic_file.h"
+#include "nashgrid/core/text.h"
 #include "nashgrid/scenario/builtin.h"
 #include "nashgrid/scenario/expression.h"
 #include "nashgrid/scenario/letter_grid.h"
@@ -20,6 +22,10 @@ namespace {
 // Hard limits that keep a typo from asking for an absurd model; compile() checks memory.
 constexpr int kMaxRobots = 16;
 constexpr int kMaxCells = 100000;
+// Every number of a scenario (reward, probability, parameter, discount) at most this in
+// magnitude: with the discount below 1 in double too, every value the double computations
+// form stays below 1e100 / (1 - discount) < 1e117, far from overflow.
+const Rational kMaxMagnitude = Rational(mpz_class("1" + std::string(100, '0')));
 
 class Loader {
  public:
@@ -106,7 +112,13 @@ Rational Loader::number(const YAML::Node& n, const std::string& field) const {
   SourceLocation w = at(n, field);
   // Quoted scalars start one column after their mark.
   if (n.Tag() == "!" && w.column > 0) w.column += 1;
-  return evaluate_expression(text, names_, w);
+  Rational v = evaluate_expression(text, names_, w);
+  if (abs(v) > kMaxMagnitude)
+    throw InputError(at(n, field), "the number " +
+                                       std::string(text.size() > 40 ? text.substr(0, 40) + "..." : text) +
+                                       " is too large (at most 1e100 in magnitude, so that the double "
+                                       "computations stay finite)");
+  return v;
 }
 
 bool Loader::boolean(const YAML::Node& n, const std::string& field) const {
@@ -651,6 +663,13 @@ void Loader::validate(const YAML::Node& root) {
 
 Scenario Loader::load(std::string_view text) {
   text_ = text;
+  if (auto bad = first_invalid_utf8(text)) {
+    const LineColumn lc = line_column(text, *bad);
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(text[*bad]));
+    throw InputError({source_, lc.line, lc.column, ""},
+                     std::string("the text is not valid UTF-8 (byte ") + byte + "): save the file as UTF-8");
+  }
   YAML::Node root;
   try {
     root = YAML::Load(std::string(text));
@@ -716,6 +735,12 @@ Scenario Loader::load(std::string_view text) {
                          ? at(root["discount"], "discount")
                          : SourceLocation{"--set", 0, 0, "discount"},
                      "the discount must lie in [0, 1), not " + to_string(sc_.discount));
+  if (!(sc_.discount.get_d() < 1))
+    throw InputError(root["discount"] && !overrides_.count("discount")
+                         ? at(root["discount"], "discount")
+                         : SourceLocation{"--set", 0, 0, "discount"},
+                     "the discount " + to_string(sc_.discount) +
+                         " rounds to 1 in double precision: the values would not stay finite");
   if (root["barriers"]) read_barriers(root["barriers"]);
   if (root["overrides"]) read_overrides(root["overrides"]);
   validate(root);
@@ -741,7 +766,7 @@ Scenario load_scenario(const std::string& name_or_path, const ParamOverrides& ov
   std::string_view builtin = builtin_scenario_yaml(name_or_path);
   if (!builtin.empty() && !(looks_like_path && std::filesystem::is_regular_file(name_or_path, ec)))
     return load_scenario_text(builtin, "<builtin:" + name_or_path + ">", overrides);
-  if (!std::filesystem::is_regular_file(name_or_path, ec)) {
+  if (!std::filesystem::exists(name_or_path, ec)) {  // a pipe or a device: read_file says which
     std::string names;
     for (const auto& n : builtin_scenario_names()) names += (names.empty() ? "" : ", ") + n;
     throw InputError({name_or_path, 0, 0, ""},

@@ -163,6 +163,29 @@ TEST(LoaderErrors, OtherMistakes) {
   expect_error(ov, {17, 16, "overrides[0].positions", "one per robot"});
 }
 
+// A cell label that is not UTF-8 passed validate and then broke the JSON writer (exit 70): it
+// is refused at load time, at its line and column.
+TEST(LoaderErrors, TextThatIsNotUtf8) {
+  expect_error(with("    a b c", "    a \xff c"), {7, 7, "", "not valid UTF-8 (byte 0xff)"});
+  expect_error(with("name: tiny", "name: t\xc3\xa9\xc3"), {1, 9, "", "not valid UTF-8 (byte 0xc3)"});
+  expect_error(with("name: tiny", "name: \xed\xa0\x80"), {1, 7, "", "not valid UTF-8"});  // a surrogate
+  expect_error(with("name: tiny", "name: \xc0\xaf"), {1, 7, "", "not valid UTF-8"});      // overlong '/'
+  EXPECT_NO_THROW(
+      load_scenario_text(with("name: tiny", "name: t\xc3\xa9 \xe2\x86\x92 \xf0\x9f\xa4\x96"), "ok.yaml"));
+}
+
+// goal: 1e400 passed validate and failed later without a file name; 1e308 made analyze and
+// train write inf / null. Every number is checked at load time, naming its field.
+TEST(LoaderErrors, NumbersThatWouldNotStayFinite) {
+  const std::string big = "rewards: {goal: 10, collision: -2}";
+  expect_error(with(big, "rewards: {goal: 1e400, collision: -2}"), {14, 17, "rewards.goal", "too large"});
+  expect_error(with(big, "rewards: {goal: 1e308, collision: -2}"), {14, 17, "rewards.goal", "too large"});
+  expect_error(with(big, "rewards: {goal: 10, collision: -1e101}"),
+               {14, 32, "rewards.collision", "too large"});
+  expect_error(with("  p: 1/4", "  p: 1e200"), {3, 6, "parameters.p", "too large"});
+  EXPECT_NO_THROW(load_scenario_text(with(big, "rewards: {goal: 1e100, collision: -1e100}"), "ok.yaml"));
+}
+
 TEST(LoaderErrors, UnknownSetParameter) {
   try {
     load_scenario_text(kBase, "tiny.yaml", {{"pp", 1}});

@@ -1,0 +1,182 @@
+// Issue 10 end to end: the built command on inputs that used to hang, crash or lose output.
+// Each test names the case it holds (docs/reliability.md lists them).
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+struct Run {
+  int code;
+  std::string out;  // stdout and stderr together
+};
+
+// Runs `nashgrid ARGS` through the shell (so ARGS may redirect), under a time limit.
+// Without `merge`, ARGS redirect the streams themselves.
+Run run(const std::string& args, int seconds = 120, bool merge = true) {
+  const std::string cmd = "timeout " + std::to_string(seconds) + " " + std::string(NASHGRID_BINARY) + " " +
+                          args + (merge ? " 2>&1" : "");
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t k = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), k);
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+
+std::filesystem::path temp_dir() {
+  auto d = std::filesystem::temp_directory_path() / ("nashgrid_reliability_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+std::string builtin_with(const std::string& name, const std::string& from, const std::string& to) {
+  std::ifstream in(std::string(NASHGRID_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+std::string write_temp(const std::string& file, const std::string& text) {
+  const auto path = temp_dir() / file;
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+bool one_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
+
+// Item 2: 30,000 nested parentheses ended in SIGSEGV.
+TEST(ReliabilityCommand, DeepExpressionIsAnError) {
+  const int deep = 30000;
+  const auto r = run("validate paper-2 --set \"p=" + std::string(deep, '(') + "1/4" + std::string(deep, ')') + "\"");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("nested deeper than"), std::string::npos) << r.out;
+  EXPECT_TRUE(one_line(r.out)) << r.out;
+  EXPECT_LT(r.out.size(), 300u);
+}
+
+// Item 3: a label that is not UTF-8 passed validate, then analyze --format json exited 70.
+TEST(ReliabilityCommand, NonUtf8TextIsRefusedAtLoad) {
+  const auto path = write_temp("latin1.yaml", builtin_with("hu-wellman-gg1", "6 7 8", "6 \xe9 8"));
+  for (const char* cmd : {"validate", "analyze --format json"}) {
+    const auto r = run(std::string(cmd) + " " + path);
+    EXPECT_EQ(r.code, 2) << cmd << ": " << r.out;
+    EXPECT_NE(r.out.find(path + ":9:7: the text is not valid UTF-8 (byte 0xe9)"), std::string::npos) << r.out;
+  }
+}
+
+// Item 4: `solve /dev/zero` read forever; a folder or a device is refused at once.
+TEST(ReliabilityCommand, DevicesAndFoldersAreNotRead) {
+  for (const char* in : {"/dev/zero", "/dev/urandom", "/dev/stdin < /dev/zero"}) {
+    const auto r = run(std::string("solve ") + in, 20);
+    EXPECT_EQ(r.code, 2) << in << ": " << r.out;
+    EXPECT_NE(r.out.find("not a regular file or a pipe"), std::string::npos) << r.out;
+  }
+  const auto r = run("validate /dev/zero", 20);
+  EXPECT_EQ(r.code, 2) << r.out;
+  // A pipe is read (up to the limit).
+  const auto p = run("solve /dev/stdin < " + std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/battle_of_the_sexes.nfg");
+  EXPECT_EQ(p.code, 0) << p.out;
+}
+
+// Item 5: goal 1e400 failed later with no file name; 1e308 wrote inf / null and exited 0.
+TEST(ReliabilityCommand, NumbersThatOverflowDoublesAreRefusedAtLoad) {
+  for (const std::string& big : {std::string("1e400"), std::string("1e308")}) {
+    const auto path = write_temp("big.yaml", builtin_with("hu-wellman-gg1", "goal: 100", "goal: " + big));
+    for (const char* cmd : {"validate", "analyze", "train --steps 10"}) {
+      const auto r = run(std::string(cmd) + " " + path);
+      EXPECT_EQ(r.code, 2) << cmd << ": " << r.out;
+      EXPECT_NE(r.out.find(path + ":25:9: field 'rewards.goal': the number " + big + " is too large"),
+                std::string::npos)
+          << r.out;
+    }
+  }
+}
+
+// Item 7: write errors on stdout were ignored (exit 0 into /dev/full).
+TEST(ReliabilityCommand, StdoutWriteErrorIsAFailure) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  for (const std::string& cmd : {std::string("validate paper-1"), std::string("show paper-1"),
+                                std::string("analyze paper-1"), "solve " + std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/battle_of_the_sexes.nfg"}) {
+    const auto r = run(cmd + " 2>&1 >/dev/full", 120, false);
+    EXPECT_EQ(r.code, 2) << cmd << ": " << r.out;
+    EXPECT_NE(r.out.find("cannot write to standard output"), std::string::npos) << cmd << ": " << r.out;
+  }
+}
+
+// Items 9 and 10: SIGINT / SIGTERM killed training without a word or a checkpoint; a kill
+// during a checkpoint write left its temporary behind for good.
+TEST(ReliabilityCommand, SignalsStopTrainingWithACheckpoint) {
+  const auto dir = temp_dir() / "signals";
+  std::filesystem::remove_all(dir);
+  const std::string train = std::string(NASHGRID_BINARY) + " train paper-1 --steps 200000000 --quiet";
+  const auto stop = [&](const std::string& extra, const char* sig) {
+    const std::string script = "(" + train + " --out " + dir.string() + extra + " & pid=$!; sleep 2; kill -" + sig +
+                               " $pid; wait $pid; echo \"rc=$?\") 2>&1";
+    FILE* p = popen(script.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf;
+    while (std::size_t k = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), k);
+    pclose(p);
+    return out;
+  };
+  std::string out = stop("", "TERM");
+  EXPECT_NE(out.find("terminated (SIGTERM) after"), std::string::npos) << out;
+  EXPECT_NE(out.find("--resume " + dir.string()), std::string::npos) << out;
+  EXPECT_NE(out.find("rc=143"), std::string::npos) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "checkpoint.ckpt"));
+  // A temporary of a dead writer (pid 1 is never a nashgrid run, so use an exited child's).
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  const auto stale = dir / ("checkpoint.ckpt.tmp." + std::to_string(child) + ".0");
+  std::ofstream(stale) << "left by a kill";
+  out = stop(" --resume " + dir.string(), "INT");
+  EXPECT_NE(out.find("interrupted (SIGINT) after"), std::string::npos) << out;
+  EXPECT_NE(out.find("rc=130"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  // Without --out there is nothing to save, and the message says so.
+  const std::string script = "(" + train + " & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo \"rc=$?\") 2>&1";
+  FILE* p = popen(script.c_str(), "r");
+  out.clear();
+  std::array<char, 4096> buf;
+  while (std::size_t k = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), k);
+  pclose(p);
+  EXPECT_NE(out.find("nothing saved"), std::string::npos) << out;
+  EXPECT_NE(out.find("rc=130"), std::string::npos) << out;
+  std::filesystem::remove_all(dir);
+}
+
+// Item 6: a symlink given as -o is written through; -o onto a device writes in place.
+TEST(ReliabilityCommand, OutputThroughSymlinksAndDevices) {
+  const auto dir = temp_dir() / "links";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_symlink("real.txt", dir / "link.txt");
+  auto r = run("analyze paper-1 -o " + (dir / "link.txt").string());
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "link.txt"));
+  EXPECT_GT(std::filesystem::file_size(dir / "real.txt"), 0u);
+  if (std::filesystem::exists("/dev/full")) {
+    r = run("analyze paper-1 -o /dev/full");
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_EQ(std::filesystem::status("/dev/full").type(), std::filesystem::file_type::character);
+  }
+  r = run("analyze paper-1 -o /dev/stdout");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("paper-1"), std::string::npos);
+  EXPECT_EQ(std::filesystem::status("/dev/null").type(), std::filesystem::file_type::character);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace

@@ -1,0 +1,39 @@
+#include "nashgrid/core/interrupt.h"
+
+#include <signal.h>
+
+#include <atomic>
+#include <csignal>
+
+namespace nashgrid {
+
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void on_signal(int sig) {
+  if (g_signal == sig) {
+    // The second Ctrl-C: the user does not want to wait for the clean stop.
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+    return;
+  }
+  g_signal = sig;
+}
+
+}  // namespace
+
+void install_interrupt_handlers() {
+  static std::atomic<bool> done{false};
+  if (done.exchange(true)) return;
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+int interrupt_signal() { return static_cast<int>(g_signal); }
+
+}  // namespace nashgrid

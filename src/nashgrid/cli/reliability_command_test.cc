@@ -1,15 +1,14 @@
 // Issue 10 end to end: the built command on inputs that used to hang, crash or lose output.
 // Each test names the case it holds (docs/reliability.md lists them).
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace {
 
@@ -57,7 +56,8 @@ bool one_line(const std::string& s) { return !s.empty() && s.find('\n') == s.siz
 // Item 2: 30,000 nested parentheses ended in SIGSEGV.
 TEST(ReliabilityCommand, DeepExpressionIsAnError) {
   const int deep = 30000;
-  const auto r = run("validate paper-2 --set \"p=" + std::string(deep, '(') + "1/4" + std::string(deep, ')') + "\"");
+  const auto r =
+      run("validate paper-2 --set \"p=" + std::string(deep, '(') + "1/4" + std::string(deep, ')') + "\"");
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("nested deeper than"), std::string::npos) << r.out;
   EXPECT_TRUE(one_line(r.out)) << r.out;
@@ -84,7 +84,8 @@ TEST(ReliabilityCommand, DevicesAndFoldersAreNotRead) {
   const auto r = run("validate /dev/zero", 20);
   EXPECT_EQ(r.code, 2) << r.out;
   // A pipe is read (up to the limit).
-  const auto p = run("solve /dev/stdin < " + std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/battle_of_the_sexes.nfg");
+  const auto p = run("solve /dev/stdin < " + std::string(NASHGRID_SOURCE_DIR) +
+                     "/tests/data/nfg/battle_of_the_sexes.nfg");
   EXPECT_EQ(p.code, 0) << p.out;
 }
 
@@ -105,8 +106,9 @@ TEST(ReliabilityCommand, NumbersThatOverflowDoublesAreRefusedAtLoad) {
 // Item 7: write errors on stdout were ignored (exit 0 into /dev/full).
 TEST(ReliabilityCommand, StdoutWriteErrorIsAFailure) {
   if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
-  for (const std::string& cmd : {std::string("validate paper-1"), std::string("show paper-1"),
-                                std::string("analyze paper-1"), "solve " + std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/battle_of_the_sexes.nfg"}) {
+  for (const std::string& cmd :
+       {std::string("validate paper-1"), std::string("show paper-1"), std::string("analyze paper-1"),
+        "solve " + std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/battle_of_the_sexes.nfg"}) {
     const auto r = run(cmd + " 2>&1 >/dev/full", 120, false);
     EXPECT_EQ(r.code, 2) << cmd << ": " << r.out;
     EXPECT_NE(r.out.find("cannot write to standard output"), std::string::npos) << cmd << ": " << r.out;
@@ -120,8 +122,8 @@ TEST(ReliabilityCommand, SignalsStopTrainingWithACheckpoint) {
   std::filesystem::remove_all(dir);
   const std::string train = std::string(NASHGRID_BINARY) + " train paper-1 --steps 200000000 --quiet";
   const auto stop = [&](const std::string& extra, const char* sig) {
-    const std::string script = "(" + train + " --out " + dir.string() + extra + " & pid=$!; sleep 2; kill -" + sig +
-                               " $pid; wait $pid; echo \"rc=$?\") 2>&1";
+    const std::string script = "(" + train + " --out " + dir.string() + extra + " & pid=$!; sleep 2; kill -" +
+                               sig + " $pid; wait $pid; echo \"rc=$?\") 2>&1";
     FILE* p = popen(script.c_str(), "r");
     std::string out;
     std::array<char, 4096> buf;
@@ -146,7 +148,8 @@ TEST(ReliabilityCommand, SignalsStopTrainingWithACheckpoint) {
   EXPECT_NE(out.find("rc=130"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(stale));
   // Without --out there is nothing to save, and the message says so.
-  const std::string script = "(" + train + " & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo \"rc=$?\") 2>&1";
+  const std::string script =
+      "(" + train + " & pid=$!; sleep 2; kill -INT $pid; wait $pid; echo \"rc=$?\") 2>&1";
   FILE* p = popen(script.c_str(), "r");
   out.clear();
   std::array<char, 4096> buf;
@@ -177,6 +180,29 @@ TEST(ReliabilityCommand, OutputThroughSymlinksAndDevices) {
   EXPECT_NE(r.out.find("paper-1"), std::string::npos);
   EXPECT_EQ(std::filesystem::status("/dev/null").type(), std::filesystem::file_type::character);
   std::filesystem::remove_all(dir);
+}
+
+// Item 1: hu-wellman-gg1 with other_goal 3 and paper-2 with one override reward of 123456789
+// ran "forever" in analyze and train. Their stage games solve in a few pivots; Nash value
+// iteration oscillates under some rules (it had 1,000,000 sweeps). Both end now, analyze with
+// exit 3 when a rule reaches no fixed point, train with its run.
+TEST(ReliabilityCommand, HangingScenariosEnd) {
+  const auto gg1 =
+      write_temp("gg1-other-goal-3.yaml", builtin_with("hu-wellman-gg1", "other_goal: 0", "other_goal: 3"));
+  const auto p2 = write_temp("paper-2-big.yaml",
+                             builtin_with("paper-2", "rewards: [100, 50]}", "rewards: [123456789, 50]}"));
+  for (const auto& path : {gg1, p2}) {
+    auto r = run("analyze " + path, 60);
+    EXPECT_TRUE(r.code == 0 || r.code == 3) << path << ": " << r.out;
+    for (const char* algo : {"nashq", "iql"}) {
+      r = run("train " + path + " --steps 2000 --quiet --algo " + algo, 60);
+      EXPECT_EQ(r.code, 0) << path << " " << algo << ": " << r.out;
+    }
+  }
+  for (const char* rule : {"first:0", "first:1", "welfare", "maxmin"}) {
+    const auto r = run("analyze " + gg1 + " --selection " + rule, 60);
+    EXPECT_TRUE(r.code == 0 || r.code == 3) << rule << ": " << r.out;
+  }
 }
 
 }  // namespace

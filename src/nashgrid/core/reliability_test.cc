@@ -1,15 +1,14 @@
 // Issue 10 in the core layer: atomic writes onto links, pipes and devices; stale temporaries;
 // bounded reads; UTF-8 checks and escaping.
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <gtest/gtest.h>
-
+#include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <csignal>
 #include <thread>
 
 #include "nashgrid/core/atomic_file.h"
@@ -120,10 +119,10 @@ TEST(ReadFile, RefusesDevicesFoldersAndOversizedInputs) {
 TEST(Text, Utf8ValidityAndPositions) {
   EXPECT_FALSE(first_invalid_utf8("plain ascii, caf\xc3\xa9, \xe2\x86\x92, \xf0\x9f\xa4\x96"));
   EXPECT_EQ(first_invalid_utf8("ab\xff"), 2u);
-  EXPECT_EQ(first_invalid_utf8("\xc3"), 0u);               // truncated
-  EXPECT_EQ(first_invalid_utf8("x\xc0\xaf"), 1u);          // overlong
-  EXPECT_EQ(first_invalid_utf8("\xed\xa0\x80"), 0u);       // surrogate
-  EXPECT_EQ(first_invalid_utf8("\xf4\x90\x80\x80"), 0u);   // above U+10FFFF
+  EXPECT_EQ(first_invalid_utf8("\xc3"), 0u);              // truncated
+  EXPECT_EQ(first_invalid_utf8("x\xc0\xaf"), 1u);         // overlong
+  EXPECT_EQ(first_invalid_utf8("\xed\xa0\x80"), 0u);      // surrogate
+  EXPECT_EQ(first_invalid_utf8("\xf4\x90\x80\x80"), 0u);  // above U+10FFFF
   const auto lc = line_column("one\ntw\xc3\xa9 x", 8);
   EXPECT_EQ(lc.line, 2);
   EXPECT_EQ(lc.column, 4);

@@ -158,6 +158,11 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
         SupportSearchOptions opt;
         opt.max_equilibria = 0;
         add_profiles(support_search_equilibria(gd, opt), "NE", out);
+        // The search solves each support's polynomial system numerically from a few starts:
+        // it can miss equilibria (Gambit's 2x2x2.nfg has 9; it finds 8).
+        std::cerr << "nashgrid: note: " << file
+                  << ": the support search for more than two players may miss equilibria; the list may be "
+                     "incomplete\n";
       }
     } else if (m == "pure") {
       if (a.exact)
@@ -258,7 +263,8 @@ const bool registered = register_command(60, "solve", [](CLI::App& app) {
   cmd->add_option("files", a->inputs, ".nfg files or folders of them (solved in order)")->required();
   cmd->add_option("--method", a->method,
                   "lh (Lemke-Howson from --label), all (every extreme equilibrium), support (support "
-                  "enumeration), pure, minimax (zero-sum on player 1's payoffs), ce, cce (joint "
+                  "enumeration; with more than two players a numerical search that may miss equilibria), "
+                  "pure, minimax (zero-sum on player 1's payoffs), ce, cce (joint "
                   "distributions over profiles, last player's action fastest)")
       ->check(CLI::IsMember({"lh", "all", "support", "pure", "minimax", "ce", "cce"}));
   cmd->add_option("--label", a->label,

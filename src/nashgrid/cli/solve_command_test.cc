@@ -42,7 +42,13 @@ TEST(SolveCommand, GambitLinesExactAndRounded) {
   r = run(data("battle_of_the_sexes.nfg") + " --method support --exact");
   EXPECT_EQ(r.out, "NE,1,0,1,0\nNE,0,1,0,1\nNE,2/3,1/3,1/3,2/3\n");
   r = run(data("three_player_cycle.nfg") + " --method support");
-  EXPECT_EQ(r.out, "NE,0.5,0.5,0.5,0.5,0.5,0.5\n");
+  // The n-player support search says its list may be incomplete (issue 10, item 15), on stderr.
+  const std::string note = "nashgrid: note: " + data("three_player_cycle.nfg") +
+                           ": the support search for more than two players may miss equilibria; the list may "
+                           "be incomplete\n";
+  EXPECT_TRUE(r.out == note + "NE,0.5,0.5,0.5,0.5,0.5,0.5\n" ||
+              r.out == "NE,0.5,0.5,0.5,0.5,0.5,0.5\n" + note)
+      << r.out;
   r = run(data("three_player_cycle.nfg") + " --method pure");
   EXPECT_EQ(r.code, 0);
   EXPECT_EQ(r.out, "");

@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "nashgrid/core/atomic_file.h"
@@ -15,6 +16,7 @@ struct Token {
   enum Kind { kWord, kString, kOpen, kClose, kComma, kEnd } kind;
   std::string text;
   int line;
+  int column = 0;
 };
 
 class Lexer {
@@ -22,12 +24,21 @@ class Lexer {
   Lexer(std::string_view text, const std::string& file) : s_(text), file_(file) {}
 
   Token next() {
+    Token t = scan();
+    t.column = static_cast<int>(start_ - line_start_) + 1;
+    if (t.line != line_at_start_) t.column = 0;  // a token over several lines: no column
+    return t;
+  }
+
+  Token scan() {
     while (pos_ < s_.size()) {
       const char c = s_[pos_];
-      if (c == '\n') ++line_;
       if (!std::isspace(static_cast<unsigned char>(c))) break;
       ++pos_;
+      if (c == '\n') ++line_, line_start_ = pos_;
     }
+    start_ = pos_;
+    line_at_start_ = line_;
     if (pos_ >= s_.size()) return {Token::kEnd, "", line_};
     const char c = s_[pos_];
     if (c == '{') return ++pos_, Token{Token::kOpen, "{", line_};
@@ -40,7 +51,7 @@ class Lexer {
       while (true) {
         if (pos_ >= s_.size()) fail(start_line, "unterminated string");
         const char d = s_[pos_++];
-        if (d == '\n') ++line_;
+        if (d == '\n') ++line_, line_start_ = pos_;
         if (d == '\\' && pos_ < s_.size()) {
           out += s_[pos_++];
           continue;
@@ -57,25 +68,31 @@ class Lexer {
     return {Token::kWord, std::string(s_.substr(start, pos_ - start)), line_};
   }
 
-  [[noreturn]] void fail(int line, const std::string& what) const {
-    throw InputError(SourceLocation{file_, line, 0, ""}, what);
+  [[noreturn]] void fail(int line, const std::string& what, int column = 0) const {
+    throw InputError(SourceLocation{file_, line, column, ""}, what);
   }
 
  private:
   std::string_view s_;
   const std::string& file_;
-  std::size_t pos_ = 0;
-  int line_ = 1;
+  std::size_t pos_ = 0, start_ = 0, line_start_ = 0;
+  int line_ = 1, line_at_start_ = 1;
 };
+
+// A word as quoted in a message: long ones (a million digits) cut, with their length.
+std::string shortened(const std::string& w) {
+  if (w.size() <= 40) return w;
+  return w.substr(0, 30) + "... (" + std::to_string(w.size()) + " characters)";
+}
 
 std::string describe(const Token& t) {
   switch (t.kind) {
     case Token::kEnd:
       return "end of file";
     case Token::kString:
-      return "string \"" + t.text + "\"";
+      return "string \"" + shortened(t.text) + "\"";
     default:
-      return "'" + t.text + "'";
+      return "'" + shortened(t.text) + "'";
   }
 }
 
@@ -189,7 +206,8 @@ class Parser {
     cur_ = lex_.next();
   }
   [[noreturn]] void fail(const std::string& what, int line = 0) const {
-    lex_.fail(line ? line : cur_.line, what);
+    if (line) lex_.fail(line, what);
+    lex_.fail(cur_.line, what, cur_.column);
   }
   void expect(Token::Kind k, const std::string& what) {
     if (cur_.kind != k) fail("expected " + what + ", found " + describe(cur_));
@@ -203,7 +221,13 @@ class Parser {
     if (cur_.kind != Token::kWord) fail("expected " + what + ", found " + describe(cur_));
     const auto q = parse_rational(cur_.text);
     if (!q)
-      fail("expected " + what + " as a finite number (integer, decimal or p/q), found '" + cur_.text + "'");
+      fail("expected " + what + " as a finite number (integer, decimal or p/q), found '" +
+           shortened(cur_.text) + "'");
+    // Every method but the exact ones computes in doubles: a number beyond their range is
+    // refused here, where its line is known.
+    if (!std::isfinite(q->get_d()) || abs(*q) > Rational(std::numeric_limits<double>::max()))
+      fail(what + ": the number '" + shortened(cur_.text) +
+           "' is beyond the range of double (about 1.8e308)");
     advance();
     return *q;
   }
@@ -259,6 +283,7 @@ std::size_t our_index(const NormalFormGame<Rational>& g, std::size_t t) {
 }  // namespace
 
 NormalFormGame<Rational> parse_nfg(std::string_view text, const std::string& file) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte order mark
   return Parser(text, file).parse();
 }
 

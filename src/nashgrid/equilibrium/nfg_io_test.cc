@@ -65,7 +65,7 @@ TEST(Nfg, ThreePlayersAndRoundTrips) {
 
 TEST(Nfg, ErrorsNameFileLineAndWhat) {
   EXPECT_EQ(error_of("EFG 2 R \"x\" { \"1\" }"),
-            "t.nfg:1: expected the header 'NFG 1 R' (or 'NFG 1 D'), found 'EFG'");
+            "t.nfg:1:1: expected the header 'NFG 1 R' (or 'NFG 1 D'), found 'EFG'");
   EXPECT_NE(error_of("NFG 1 R \"x\" { \"1\" \"2\" } { 2 2 }\n\"\"\n1 1 0 0\n0 nan 1 1\n").find("t.nfg:4:"),
             std::string::npos);
   EXPECT_NE(error_of("NFG 1 R \"x\" { \"1\" \"2\" } { 2 2 }\n1 1 0 0 0 0").find("found end of file"),
@@ -79,9 +79,23 @@ TEST(Nfg, ErrorsNameFileLineAndWhat) {
             std::string::npos);
   EXPECT_THROW(read_nfg(data("bad_nan.nfg")), InputError);
   EXPECT_THROW(read_nfg(data("bad_truncated.nfg")), InputError);
-  // 1e400 is a finite rational but no double: refused where doubles are needed
-  const auto big = parse_nfg("NFG 1 R \"x\" { \"1\" } { 1 }\n1e400");
-  EXPECT_THROW(to_double(big, "big.nfg"), InputError);
+}
+
+// Issue 10, items 13 and 14: a UTF-8 byte order mark is accepted (YAML accepts it too);
+// 1e309 and a million-digit number are refused at their line and column, the number cut.
+TEST(Nfg, ByteOrderMarkAndNumbersBeyondDouble) {
+  const auto g = parse_nfg("\xEF\xBB\xBFNFG 1 R \"x\" { \"1\" } { 2 }\n1 2");
+  EXPECT_EQ(g.payoff(1, 0), 2);
+  EXPECT_EQ(
+      error_of("NFG 1 R \"x\" { \"1\" } { 2 }\n1 1e309"),
+      "t.nfg:2:3: payoff of player 1 at profile 2 (2 payoffs expected): the number '1e309' is beyond the "
+      "range of double (about 1.8e308)");
+  const std::string digits(1000000, '7');
+  const std::string e = error_of("NFG 1 R \"x\" { \"1\" } { 2 }\n\n  " + digits + " 1");
+  EXPECT_EQ(e.rfind("t.nfg:3:3: ", 0), 0u) << e.substr(0, 100);
+  EXPECT_NE(e.find("(1000000 characters)"), std::string::npos) << e.substr(0, 200);
+  EXPECT_LT(e.size(), 300u);
+  EXPECT_NE(error_of("NFG 1 R \"x\" { \"1\" } { 2 }\n1 1e5000").find("t.nfg:2:3:"), std::string::npos);
 }
 
 TEST(Lrsnash, InputFormat) {

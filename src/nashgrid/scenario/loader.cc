@@ -672,7 +672,18 @@ Scenario Loader::load(std::string_view text) {
   }
   YAML::Node root;
   try {
-    root = YAML::Load(std::string(text));
+    std::vector<YAML::Node> docs = YAML::LoadAll(std::string(text));
+    if (docs.size() > 1) {
+      // A second document ("---" then more) would be silently ignored: refuse it.
+      SourceLocation w{source_, 0, 0, ""};
+      const YAML::Mark m = docs[1].Mark();
+      if (m.line >= 0) {
+        w.line = m.line + 1;
+        w.column = m.column + 1;
+      }
+      throw InputError(w, "a second YAML document: a scenario file holds one (remove the '---' line)");
+    }
+    if (!docs.empty()) root = docs[0];
   } catch (const YAML::Exception& e) {
     SourceLocation w{source_, 0, 0, ""};
     if (e.mark.line >= 0) {

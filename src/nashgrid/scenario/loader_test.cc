@@ -186,6 +186,12 @@ TEST(LoaderErrors, NumbersThatWouldNotStayFinite) {
   EXPECT_NO_THROW(load_scenario_text(with(big, "rewards: {goal: 1e100, collision: -1e100}"), "ok.yaml"));
 }
 
+// Issue 10, item 14: a second YAML document was silently ignored.
+TEST(LoaderErrors, SecondYamlDocument) {
+  expect_error(std::string(kBase) + "---\nname: other\n", {17, 1, "", "a second YAML document"});
+  EXPECT_NO_THROW(load_scenario_text(std::string("---\n") + kBase, "ok.yaml"));
+}
+
 TEST(LoaderErrors, UnknownSetParameter) {
   try {
     load_scenario_text(kBase, "tiny.yaml", {{"pp", 1}});

@@ -99,7 +99,7 @@ TEST(SolveCommand, FolderWithBadFilesSolvesTheRestAndExitsTwo) {
   for (const char* jobs : {"1", "2"}) {
     const auto r = run(dir + " --method pure --exact --jobs " + jobs);
     EXPECT_EQ(r.code, 2);
-    EXPECT_NE(r.out.find("bad_nan.nfg:5: expected payoff of player 2 at profile 3"), std::string::npos)
+    EXPECT_NE(r.out.find("bad_nan.nfg:5:3: expected payoff of player 2 at profile 3"), std::string::npos)
         << r.out;
     EXPECT_NE(r.out.find("bad_header.nfg:1:"), std::string::npos);
     // battle of the sexes' pure equilibria are still printed, under its name

@@ -185,6 +185,11 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
         SupportSearchOptions opt;
         opt.max_equilibria = 0;
         add_profiles(support_search_equilibria(gd, opt), "NE", out);
+        // The search solves each support's polynomial system numerically from a few starts:
+        // it can miss equilibria (Gambit's 2x2x2.nfg has 9; it finds 8).
+        std::cerr << "nashgrid: note: " << file
+                  << ": the support search for more than two players may miss equilibria; the list may be "
+                     "incomplete\n";
       }
     } else if (m == "simpdiv") {
       NplayerSolver solver;
@@ -309,7 +314,7 @@ const bool registered = register_command(60, "solve", [](CLI::App& app) {
                   "players: simpdiv (default; one equilibrium by simplicial subdivision with restarts and "
                   "Newton on its support, verified by regret, with a certificate: exact, or an exact bound "
                   "on every player's regret), pure (every pure equilibrium, exact), support (support search "
-                  "in floating point, every equilibrium it finds), ce, cce")
+                  "in floating point, every equilibrium it finds: the list may be incomplete), ce, cce")
       ->check(CLI::IsMember({"lh", "all", "support", "pure", "minimax", "ce", "cce", "simpdiv"}));
   cmd->add_option("--label", a->label,
                   "Lemke-Howson's dropped label: 0..m-1 row actions, m..m+n-1 column actions");

@@ -42,7 +42,7 @@ bool contains(const std::string& text, const std::string& part) {
 TEST(ScenarioCommands, ScenariosListsTheBuiltins) {
   CommandResult r = run("scenarios --names");
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.out, "paper-1\npaper-2\nhu-wellman-gg1\nhu-wellman-gg2\n");
+  EXPECT_EQ(r.out, "paper-1\npaper-2\nhu-wellman-gg1\nhu-wellman-gg2\ndrones-3\npassage-3\nroom-4\n");
   r = run("scenarios");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(contains(r.out, "paper-2")) << r.out;

@@ -97,6 +97,40 @@ std::vector<Rational> rewards_of(const Scenario& s, const std::vector<int>& from
   return r;
 }
 
+// The contests (Scenario::contests) that decide a step in which robot i aims at target[i]:
+// for each, the contestants in robot order and their winning probabilities.
+struct ActiveContest {
+  const Contest* contest;
+  std::vector<int> robots;
+  std::vector<Rational> win;
+};
+
+std::vector<ActiveContest> active_contests(const Scenario& s, const std::vector<int>& from,
+                                           const std::vector<int>& target) {
+  std::vector<ActiveContest> out;
+  const int n = s.num_robots();
+  for (const auto& c : s.contests) {
+    ActiveContest a{&c, {}, {}};
+    bool applies = true;
+    for (int i = 0; i < n && applies; ++i) {
+      if (target[i] != c.cell) continue;
+      if (from[i] == c.cell) {
+        applies = false;  // a robot stays in the cell: the rules decide
+        continue;
+      }
+      auto k = std::find(c.from.begin(), c.from.end(), from[i]);
+      if (k == c.from.end()) {
+        applies = false;
+        continue;
+      }
+      a.robots.push_back(i);
+      a.win.push_back(c.win[static_cast<std::size_t>(k - c.from.begin())]);
+    }
+    if (applies && a.robots.size() == c.from.size()) out.push_back(std::move(a));
+  }
+  return out;
+}
+
 std::string fmt_bytes(double b) {
   const char* unit[] = {"bytes", "KiB", "MiB", "GiB", "TiB"};
   int u = 0;
@@ -310,9 +344,33 @@ StochasticGame compile(const Scenario& s, const CompileLimits& limits) {
             prob = 1;
             for (int i = 0; i < n; ++i) prob *= branches[i][combo[i]].prob;
           }
-          MoveResolution res = resolve_moves(s, from, target);
-          b.add_outcome(st, j, lookup(res.next), certain ? one : prob,
-                        cached_rewards(from, res.next, res.collided));
+          auto contests = active_contests(s, from, target);
+          if (contests.empty()) {
+            MoveResolution res = resolve_moves(s, from, target);
+            b.add_outcome(st, j, lookup(res.next), certain ? one : prob,
+                          cached_rewards(from, res.next, res.collided));
+          } else {
+            // Each contest's outcome (a winner in robot order, then nobody): the losers stay.
+            if (certain) prob = 1;
+            std::vector<std::size_t> pick(contests.size(), 0);
+            for (;;) {
+              std::vector<int> t = target;
+              Rational p = prob;
+              for (std::size_t c = 0; c < contests.size(); ++c) {
+                const auto& ac = contests[c];
+                p *= pick[c] < ac.robots.size() ? ac.win[pick[c]] : ac.contest->none;
+                for (std::size_t k = 0; k < ac.robots.size(); ++k)
+                  if (k != pick[c]) t[ac.robots[k]] = from[ac.robots[k]];
+              }
+              if (p != 0) {
+                MoveResolution res = resolve_moves(s, from, t);
+                b.add_outcome(st, j, lookup(res.next), p, cached_rewards(from, res.next, res.collided));
+              }
+              std::size_t c = contests.size();
+              while (c > 0 && ++pick[c - 1] > contests[c - 1].robots.size()) pick[--c] = 0;
+              if (c == 0) break;
+            }
+          }
           int k = n - 1;
           while (k >= 0 && ++combo[k] == static_cast<int>(branches[k].size())) combo[k--] = 0;
           if (k < 0) break;

@@ -2,6 +2,7 @@
 // invariants that must hold in every reachable state of every built-in under random play.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 #include "nashgrid/core/error.h"
@@ -263,6 +264,166 @@ TEST(CompileInvariants, RicherRulesUnderRandomPlay) {
       "robots:\n  - {start: x, goals: z}\n";
   sc = load_scenario_text(y, "graph.yaml");
   check_invariants(sc, compile(sc));
+}
+
+// ---- Contests (Scenario::contests): one of k robots entering a cell together gets it ----
+
+// The outcomes of one joint action as "next-state p (r1,r2,...)", in the game's order.
+std::vector<std::string> outcomes(const StochasticGame& g, const std::string& state,
+                                  const std::vector<std::string>& actions) {
+  auto s = g.find_state_by_label(state);
+  if (!s) return {"no state " + state};
+  std::vector<int> local;
+  for (int p = 0; p < g.num_players(); ++p) {
+    auto legal = g.legal_actions(*s, p);
+    int k = -1;
+    for (int a = 0; a < static_cast<int>(legal.size()); ++a)
+      if (g.action_names()[legal[a]] == actions[p]) k = a;
+    if (k < 0) return {"no action " + actions[p]};
+    local.push_back(k);
+  }
+  std::vector<std::string> out;
+  for (const auto& t : g.transitions(*s, g.joint_index(*s, local))) {
+    const auto& k = g.outcome_kind(t.kind);
+    std::string r;
+    for (const auto& x : k.reward_exact) r += (r.empty() ? "" : ",") + to_string(x);
+    out.push_back(g.state_label(t.next) + " " + to_string(k.prob_exact) + " (" + r + ")");
+  }
+  return out;
+}
+
+// Paper-2's overrides and the same contests written as `contests:` compile to the same game,
+// transition for transition (next state, exact probability, exact rewards, in order).
+TEST(Contests, PaperTwoAsContestsIsThePaperTwoGame) {
+  std::string y(builtin_scenario_yaml("paper-2"));
+  y = y.substr(0, y.find("overrides:"));
+  y += "contests:\n"
+       "  - {cell: 7, from: [5, 6], win: [p, p], none: 1 - 2*p}\n"
+       "  - {cell: 7, from: [4, 5], win: [q, 0], none: 1 - q}\n"
+       "  - {cell: 7, from: [6, 4], win: [0, q], none: 1 - q}\n";
+  for (const char* p : {"1/3", "1/5"}) {
+    ParamOverrides set{{"p", Rational(p)}};
+    auto a = compile(load_scenario("paper-2", set));
+    auto b = compile(load_scenario_text(y, "paper-2-contests.yaml", set));
+    ASSERT_EQ(a.num_states(), b.num_states());
+    for (StateId s = 0; s < a.num_states(); ++s) {
+      ASSERT_EQ(a.state_label(s), b.state_label(s));
+      ASSERT_EQ(a.num_joint_actions(s), b.num_joint_actions(s));
+      for (int j = 0; j < a.num_joint_actions(s); ++j) {
+        auto ta = a.transitions(s, j), tb = b.transitions(s, j);
+        ASSERT_EQ(ta.size(), tb.size()) << a.state_label(s) << " joint " << j;
+        for (std::size_t k = 0; k < ta.size(); ++k) {
+          EXPECT_EQ(ta[k].next, tb[k].next);
+          EXPECT_EQ(a.outcome_kind(ta[k].kind).prob_exact, b.outcome_kind(tb[k].kind).prob_exact);
+          EXPECT_EQ(a.outcome_kind(ta[k].kind).reward_exact, b.outcome_kind(tb[k].kind).reward_exact);
+        }
+      }
+    }
+  }
+}
+
+// passage-3 with its parameters set to values of our own: centre robot 1/2, each lateral
+// 1/5, nobody 1 - 1/2 - 2/5 = 1/10; two lateral robots 1/4 each; centre against lateral 1/3.
+ParamOverrides passage_params() {
+  return {{"p", Rational(1, 4)},
+          {"q", Rational(1, 3)},
+          {"centre3", Rational(1, 2)},
+          {"lateral3", Rational(1, 5)}};
+}
+
+TEST(Contests, ThreeWayContestForTheGoal) {
+  auto g = compile(load_scenario("passage-3", passage_params()));
+  // Robots 1, 2, 3 in 5, 6, 4, all go for 7: the winner is paid 100, the others 50 (another
+  // robot's goal); the losers stay and nobody collides.
+  EXPECT_EQ(outcomes(g, "5,6,4", {"NE", "NW", "N"}),
+            (std::vector<std::string>{"7,6,4 1/5 (100,50,50)", "5,7,4 1/5 (50,100,50)",
+                                      "5,6,7 1/2 (50,50,100)", "5,6,4 1/10 (0,0,0)"}));
+  // The same robots in other cells: the contest is by cells, whoever stands there.
+  EXPECT_EQ(outcomes(g, "4,5,6", {"N", "NE", "NW"}),
+            (std::vector<std::string>{"7,5,6 1/2 (100,50,50)", "4,7,6 1/5 (50,100,50)",
+                                      "4,5,7 1/5 (50,50,100)", "4,5,6 1/10 (0,0,0)"}));
+}
+
+TEST(Contests, TwoWayContestWhileTheThirdRobotMovesOn) {
+  auto g = compile(load_scenario("passage-3", passage_params()));
+  // Robot 3 climbs from 1 to 4 while the lateral robots contest the goal (1/4 each).
+  EXPECT_EQ(
+      outcomes(g, "5,6,1", {"NE", "NW", "N"}),
+      (std::vector<std::string>{"7,6,4 1/4 (100,50,50)", "5,7,4 1/4 (50,100,50)", "5,6,4 1/2 (0,0,0)"}));
+  // Centre against lateral (robot 3 from 4 against robot 2 from 6): the centre gets it w.p. 1/3.
+  EXPECT_EQ(outcomes(g, "2,6,4", {"N", "NW", "N"}),
+            (std::vector<std::string>{"5,6,7 1/3 (50,50,100)", "5,6,4 2/3 (0,0,0)"}));
+  // A robot following a contestant into its cell bounces when that contestant loses and stays:
+  // robot 3 goes 2 -> 5 behind robot 1. Robot 1 wins (1/4): robot 3 follows into 5.
+  // Robot 2 wins or nobody does: robot 1 stays in 5, robot 3 bounces back (collision -1).
+  EXPECT_EQ(
+      outcomes(g, "5,6,2", {"NE", "NW", "N"}),
+      (std::vector<std::string>{"7,6,5 1/4 (100,50,50)", "5,7,2 1/4 (50,100,49)", "5,6,2 1/2 (0,0,-1)"}));
+}
+
+TEST(Contests, ARobotStayingInTheCellLeavesItToTheRules) {
+  // Contest for b from a and c; robot 3 sits in b. When it stays, the rules decide (both
+  // bounce); when it leaves, the contest does.
+  std::string y =
+      "topology:\n  type: square\n  map: |\n    a b c\n    d e f\n    g h i\n"
+      "robots:\n  - {start: a, goals: i}\n  - {start: c, goals: g}\n  - {start: b, goals: h}\n"
+      "rules: {stay_action: true}\n"
+      "contests:\n  - {cell: b, from: [a, c], win: [1/3, 1/2], none: 1/6}\n";
+  auto g = compile(load_scenario_text(y, "contest.yaml"));
+  EXPECT_EQ(outcomes(g, "a,c,b", {"Right", "Left", "Stay"}), (std::vector<std::string>{"a,c,b 1 (-1,-1,0)"}));
+  EXPECT_EQ(outcomes(g, "a,c,b", {"Right", "Left", "Down"}),
+            (std::vector<std::string>{"b,c,e 1/3 (0,0,0)", "a,b,e 1/2 (0,0,0)", "a,c,e 1/6 (0,0,0)"}));
+  // A third robot entering too, from a cell the contest does not list: the rules again.
+  EXPECT_EQ(outcomes(g, "a,c,e", {"Right", "Left", "Up"}), (std::vector<std::string>{"a,c,e 1 (-1,-1,-1)"}));
+  // Only the two contestants enter b; the third robot elsewhere stays.
+  EXPECT_EQ(outcomes(g, "a,c,d", {"Right", "Left", "Stay"}),
+            (std::vector<std::string>{"b,c,d 1/3 (0,0,0)", "a,b,d 1/2 (0,0,0)", "a,c,d 1/6 (0,0,0)"}));
+}
+
+// Bad input: one line with file:line:column and the field.
+std::string load_error(const std::string& y) {
+  try {
+    load_scenario_text(y, "bad.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Contests, BadInputNamesTheFileLineColumnAndField) {
+  std::string base(builtin_scenario_yaml("passage-3"));
+  base = base.substr(0, base.find("contests:"));
+  auto with = [&](const std::string& tail) { return base + tail; };
+  const int line = static_cast<int>(std::count(base.begin(), base.end(), '\n')) + 2;
+  const std::string at = "bad.yaml:" + std::to_string(line) + ":";
+  std::string e = load_error(with("contests:\n  - {cell: 7, from: [5, 6], win: [p, p], none: 1/2}\n"));
+  EXPECT_NE(e.find(at + "48: field 'contests[0].none'"), std::string::npos) << e;
+  EXPECT_NE(e.find("sum to 7/6, not 1"), std::string::npos) << e;
+  e = load_error(with("contests:\n  - {cell: 7, from: [5, 6], win: [p, p]}\n"));
+  EXPECT_NE(e.find(at + "34: field 'contests[0].win'"), std::string::npos) << e;
+  e = load_error(with("contests:\n  - {cell: 7, from: [5, 1], win: [p, p], none: 1 - 2*p}\n"));
+  EXPECT_NE(e.find(at + "25: field 'contests[0].from'"), std::string::npos) << e;
+  EXPECT_NE(e.find("no move leads from 1 into 7"), std::string::npos) << e;
+  e = load_error(with("contests:\n  - {cell: 7, from: [5, 6], win: [p]}\n"));
+  EXPECT_NE(e.find("field 'contests[0].win'"), std::string::npos) << e;
+  e = load_error(with("contests:\n  - {cell: 7, from: [5, 6], win: [p, 3/2], none: 0}\n"));
+  EXPECT_NE(e.find("outside [0, 1]"), std::string::npos) << e;
+  // An override must name a cell and an action for each of the three robots.
+  e =
+      load_error(with("overrides:\n  - positions: [5, 6]\n    actions: [NE, NW]\n"
+                      "    outcomes: [{prob: 1, next: [7, 6]}]\n"));
+  EXPECT_NE(e.find("bad.yaml:" + std::to_string(line) + ":16: field 'overrides[0].positions'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("expected a list of 3 cells"), std::string::npos) << e;
+  // Outcome probabilities that do not sum to 1.
+  e =
+      load_error(with("overrides:\n  - positions: [5, 6, 4]\n    actions: [NE, NW, N]\n"
+                      "    outcomes: [{prob: p, next: [7, 6, 4]}, {prob: p, next: [5, 7, 4]}]\n"));
+  EXPECT_NE(e.find("bad.yaml:" + std::to_string(line + 2) + ":15: field 'overrides[0].outcomes'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("sum to 2/3, not 1"), std::string::npos) << e;
 }
 
 }  // namespace

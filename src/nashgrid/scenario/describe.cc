@@ -227,6 +227,14 @@ std::string describe_rules(const Scenario& s) {
     out.pop_back();
     out += "\n";
   }
+  for (const auto& c : s.contests) {
+    out += "Contest for " + label(c.cell) + ": robots entering it together from ";
+    for (std::size_t k = 0; k < c.from.size(); ++k) out += (k ? ", " : "") + label(c.from[k]);
+    out += " (and no other robot): the one from";
+    for (std::size_t k = 0; k < c.from.size(); ++k)
+      out += (k ? ", from " : " ") + label(c.from[k]) + " gets it w.p. " + rational_text(c.win[k]);
+    out += ", nobody w.p. " + rational_text(c.none) + "; the others stay, no collision\n";
+  }
   return out;
 }
 

@@ -67,6 +67,7 @@ class Loader {
   void read_robots(const YAML::Node& n);
   void read_barriers(const YAML::Node& n);
   void read_overrides(const YAML::Node& n);
+  void read_contests(const YAML::Node& n);
   void validate(const YAML::Node& root);
 
   std::string source_;
@@ -626,6 +627,63 @@ void Loader::read_overrides(const YAML::Node& n) {
   }
 }
 
+void Loader::read_contests(const YAML::Node& n) {
+  if (!n.IsSequence()) fail(n, "contests", "expected a list of contests");
+  int i = 0;
+  for (const auto& cn : n) {
+    std::string field = "contests[" + std::to_string(i++) + "]";
+    check_keys(cn, field, {"cell", "from", "win", "none"});
+    for (const char* k : {"cell", "from", "win"})
+      if (!cn[k]) fail(cn, field + "." + k, std::string("missing key '") + k + "'");
+    Contest c;
+    c.where = at(cn, field);
+    c.cell = cell_ref(cn["cell"], field + ".cell");
+    if (sc_.shared_cell(c.cell))
+      fail(cn["cell"], field + ".cell",
+           "cell " + sc_.topology.cell(c.cell).label +
+               " is a goal that holds any number of robots (collide_in_goals: false): nothing to contest");
+    const auto& fn = cn["from"];
+    if (!fn.IsSequence() || fn.size() < 2)
+      fail(fn, field + ".from", "expected a list of two or more cells the contestants come from");
+    for (const auto& f : fn) {
+      int from = cell_ref(f, field + ".from");
+      if (std::find(c.from.begin(), c.from.end(), from) != c.from.end())
+        fail(f, field + ".from", "cell " + sc_.topology.cell(from).label + " listed twice");
+      bool adjacent = false;
+      for (int a : sc_.legal_actions(from)) adjacent = adjacent || sc_.action_target(from, a) == c.cell;
+      if (!adjacent)
+        fail(f, field + ".from",
+             "no move leads from " + sc_.topology.cell(from).label + " into " +
+                 sc_.topology.cell(c.cell).label);
+      c.from.push_back(from);
+    }
+    for (const auto& prev : sc_.contests) {
+      auto a = prev.from, b = c.from;
+      std::sort(a.begin(), a.end());
+      std::sort(b.begin(), b.end());
+      if (prev.cell == c.cell && a == b)
+        fail(cn, field, "a contest for this cell from these cells is already declared");
+    }
+    const auto& wn = cn["win"];
+    if (!wn.IsSequence() || wn.size() != fn.size())
+      fail(wn, field + ".win",
+           "expected a list of " + std::to_string(fn.size()) + " probabilities, one per cell in 'from'");
+    Rational total = 0;
+    auto probability = [&](const YAML::Node& v, const std::string& f) {
+      Rational p = number(v, f);
+      if (p < 0 || p > 1) fail(v, f, "probability " + to_string(p) + " is outside [0, 1]");
+      total += p;
+      return p;
+    };
+    for (const auto& w : wn) c.win.push_back(probability(w, field + ".win"));
+    if (cn["none"]) c.none = probability(cn["none"], field + ".none");
+    if (total != 1)
+      fail(cn["none"] ? cn["none"] : wn, field + (cn["none"] ? ".none" : ".win"),
+           "the winning probabilities and 'none' sum to " + to_string(total) + ", not 1");
+    sc_.contests.push_back(c);
+  }
+}
+
 void Loader::validate(const YAML::Node& root) {
   const auto& topo = sc_.topology;
   const int robots = sc_.num_robots();
@@ -666,7 +724,7 @@ Scenario Loader::load(std::string_view text) {
     throw InputError({source_, 1, 1, ""}, "a scenario file is a YAML mapping (key: value lines)");
   check_keys(root, "",
              {"name", "description", "parameters", "topology", "robots", "rules", "rewards", "discount",
-              "barriers", "overrides"});
+              "barriers", "overrides", "contests"});
   sc_.source = source_;
   if (root["name"]) sc_.name = scalar(root["name"], "name");
   if (root["description"]) sc_.description = scalar(root["description"], "description");
@@ -718,6 +776,7 @@ Scenario Loader::load(std::string_view text) {
                      "the discount must lie in [0, 1), not " + to_string(sc_.discount));
   if (root["barriers"]) read_barriers(root["barriers"]);
   if (root["overrides"]) read_overrides(root["overrides"]);
+  if (root["contests"]) read_contests(root["contests"]);
   validate(root);
   return std::move(sc_);
 }

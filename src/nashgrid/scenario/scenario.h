@@ -78,6 +78,21 @@ struct OutcomeOverride {
   SourceLocation where;
 };
 
+// A contest for a cell: when the robots entering `cell` in one step are exactly the robots in
+// the cells `from` (two or more), and no robot stays in `cell`, one of them gets it: the one
+// from from[k] with probability win[k], nobody with probability `none` (win and none sum to
+// 1). The others stay where they are; nobody is charged a collision for the contest. The
+// rest of the step follows the rules, the losers counting as robots that stayed. Paper-2's
+// contests at the goal for any number of robots (overrides, which name every robot's cell
+// and action, take precedence).
+struct Contest {
+  int cell = 0;
+  std::vector<int> from;  // distinct cells, each with a move into `cell`
+  std::vector<Rational> win;
+  Rational none;
+  SourceLocation where;
+};
+
 struct Parameter {
   std::string name;
   Rational value;
@@ -96,6 +111,7 @@ struct Scenario {
   std::vector<Parameter> parameters;
   std::vector<Barrier> barriers;
   std::vector<OutcomeOverride> overrides;
+  std::vector<Contest> contests;
 
   int num_robots() const { return static_cast<int>(robots.size()); }
   // The topology's moves, then "Stay" when some robot can stay (stay_action, or waiting

@@ -56,6 +56,14 @@ NASHGRID_LEARNING_BENCH(WolfPhc_Paper1, "paper-1", Algorithm::kWolfPhc, "visits"
 NASHGRID_LEARNING_BENCH(IndependentQ_Paper2, "paper-2", Algorithm::kIndependentQ, "visits");
 NASHGRID_LEARNING_BENCH(FriendQ_Paper2, "paper-2", Algorithm::kFriendQ, "visits");
 NASHGRID_LEARNING_BENCH(WolfPhc_Paper2, "paper-2", Algorithm::kWolfPhc, "visits");
+// Three robots (issue 11's target: Nash-Q >= 1M steps/s on drones-3), and the others there.
+NASHGRID_LEARNING_BENCH(NashQ_Drones3, "drones-3", Algorithm::kNashQ, "visits");
+NASHGRID_LEARNING_BENCH(NashQ_Passage3, "passage-3", Algorithm::kNashQ, "visits");
+NASHGRID_LEARNING_BENCH(IndependentQ_Drones3, "drones-3", Algorithm::kIndependentQ, "visits");
+NASHGRID_LEARNING_BENCH(FriendQ_Drones3, "drones-3", Algorithm::kFriendQ, "visits");
+NASHGRID_LEARNING_BENCH(FoeQ_Drones3, "drones-3", Algorithm::kFoeQ, "visits");
+NASHGRID_LEARNING_BENCH(CeqU_Drones3, "drones-3", Algorithm::kCeqUtilitarian, "visits");
+NASHGRID_LEARNING_BENCH(WolfPhc_Drones3, "drones-3", Algorithm::kWolfPhc, "visits");
 
 }  // namespace
 }  // namespace nashgrid

@@ -316,6 +316,43 @@ ZeroSumSolution solve_zero_sum(const NormalFormGame<double>& g) {
   return s;
 }
 
+CoalitionMaximin coalition_maximin(const NormalFormGame<double>& g, int player) {
+  check_finite(g, "coalition_maximin");
+  if (player < 0 || player >= g.num_players())
+    throw Error("coalition_maximin: player " + std::to_string(player) + " out of range");
+  const Profiles pr(g);
+  const int m = g.num_actions(player);
+  const std::size_t k = g.num_profiles();
+  // The coalition's joint actions are the profiles in which player plays its first action.
+  std::vector<std::size_t> replies;
+  for (std::size_t q = 0; q < k; ++q)
+    if (pr.action(q, player) == 0) replies.push_back(q);
+  const double scale = payoff_scale(g), lo = payoff_min(g);
+  auto u = [&](std::size_t reply, int a) { return g.payoff(pr.with(reply, player, a), player); };
+  Lp lp;  // max v: v <= sum_a x_a (u(a, b) - lo) / scale for every coalition action b
+  for (int a = 0; a < m; ++a) lp.add_var(0.0, 0.0, kInf);
+  const int v = lp.add_var(-1.0, -kInf, kInf);
+  double* sum = lp.add_row(1.0, 1.0);
+  for (int a = 0; a < m; ++a) sum[a] = 1.0;
+  for (std::size_t b : replies) {
+    double* row = lp.add_row(-kInf, 0.0);
+    row[v] = 1.0;
+    for (int a = 0; a < m; ++a) row[a] = -(u(b, a) - lo) / scale;
+  }
+  const auto z = lp.solve([](const std::vector<double>&) { return true; });
+  if (!z) throw SolverError("coalition_maximin: LP not solved");
+  CoalitionMaximin out;
+  out.strategy = clean_distribution(z->data(), m);
+  // The value the strategy guarantees, on the original payoffs.
+  out.value = INFINITY;
+  for (std::size_t b : replies) {
+    double w = 0;
+    for (int a = 0; a < m; ++a) w += out.strategy[a] * u(b, a);
+    out.value = std::min(out.value, w);
+  }
+  return out;
+}
+
 std::vector<double> correlated_equilibrium(const NormalFormGame<double>& game, CeObjective objective,
                                            int player) {
   return correlated(game, objective, player, false);

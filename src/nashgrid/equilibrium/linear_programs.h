@@ -20,6 +20,17 @@ struct ZeroSumSolution {
 };
 ZeroSumSolution solve_zero_sum(const NormalFormGame<double>& game);
 
+// Player `player` against the coalition of all the others (Foe-Q for n players, Littman
+// 2001): the maximin value max_x min_b sum_a x(a) u_player(a, b) over player's mixed
+// strategies x and the coalition's joint pure actions b (the others' actions in player order,
+// row-major; a pure reply suffices), and a maximin strategy x. One LP; for two players it is
+// solve_zero_sum's row. Throws SolverError if the LP fails.
+struct CoalitionMaximin {
+  double value = 0;
+  std::vector<double> strategy;  // over player's actions
+};
+CoalitionMaximin coalition_maximin(const NormalFormGame<double>& game, int player);
+
 // Objectives of CE-Q: utilitarian maximizes the sum of expected payoffs, egalitarian the
 // minimum of them, republican the maximum of them (the best over players; ties to the lowest
 // player), libertarian the expected payoff of `player`.

@@ -1,11 +1,15 @@
 // Foe-Q (Littman 2001, "Friend-or-Foe Q-learning in General-Sum Games"; for two players it
-// is Littman's 1994 Minimax-Q): each player treats the other as an adversary, so
-// V^i(s) = max_{pi_i} min_{a_-i} sum_{a_i} pi_i(a_i) Q^i(s, a_i, a_-i), and plays a maximin
-// strategy. Two players only. The maximin pair is computed as a Nash equilibrium of the
-// zero-sum bimatrix game (Q^i, -Q^i) by Lemke-Howson (first from label 0): in a zero-sum game
-// every equilibrium is a pair of maximin strategies with the game's value (von Neumann), and
-// pivoting is two orders of magnitude faster than the linear program; the tests cross-check
-// the values against equilibrium/linear_programs.h's solve_zero_sum.
+// is Littman's 1994 Minimax-Q): each player treats the others as one adversary, the coalition
+// of the others choosing a joint action, so
+//   V^i(s) = max_{pi_i} min_{a_-i} sum_{a_i} pi_i(a_i) Q^i(s, a_i, a_-i),
+// and plays a maximin strategy. Any number of players: player i's table is the zero-sum
+// two-player game between i (rows: its actions) and the coalition (columns: the others' joint
+// actions, row-major in player order). Its maximin pair is computed as a Nash equilibrium of
+// the zero-sum bimatrix game (Q^i, -Q^i) by Lemke-Howson (first from label 0): in a zero-sum
+// game every equilibrium is a pair of maximin strategies with the game's value (von Neumann),
+// and pivoting is two orders of magnitude faster than the linear program; the tests
+// cross-check the values against equilibrium/linear_programs.h's solve_zero_sum and
+// coalition_maximin.
 #pragma once
 
 #include <vector>
@@ -16,7 +20,6 @@ namespace nashgrid {
 
 class FoeQLearner : public JointActionLearner {
  public:
-  // Throws ModelError unless the game has two players.
   FoeQLearner(const StochasticGame& game, const LearnerOptions& options);
 
  protected:

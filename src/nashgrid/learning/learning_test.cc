@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <numeric>
 
 #include "nashgrid/core/error.h"
 #include "nashgrid/equilibrium/linear_programs.h"
+#include "nashgrid/equilibrium/pure.h"
 #include "nashgrid/equilibrium/verify.h"
 #include "nashgrid/game/environment.h"
 #include "nashgrid/learning/joint_action_learner.h"
@@ -285,14 +288,6 @@ TEST(FoeQ, PlaysMaximinAndBacksUpTheMinimaxValue) {
   learner->stage_strategies(0, sigma);
   EXPECT_NEAR(sigma[0], 0.4, 1e-9);
   EXPECT_NEAR(sigma[2], 0.4, 1e-9);
-  // Three players: refused.
-  StochasticGameBuilder b(3, {"x"}, {"s"}, Rational(1, 2));
-  int pos[3] = {0, 0, 0};
-  StateId s = b.add_state(pos, false, {{0}, {0}, {0}});
-  b.set_start(s);
-  b.add_outcome(s, 0, s, 1, {0, 0, 0});
-  auto g3 = b.build();
-  EXPECT_THROW(make_learner(g3, o), ModelError);
 }
 
 // A table met in a Foe-Q run on paper-1 (state 49, player 2) on which the LP's own check
@@ -445,6 +440,275 @@ TEST(Learners, RandomGamesGiveDistributionsAndVerifiedEquilibria) {
       auto* jl = dynamic_cast<JointActionLearner*>(learner.get());
       EXPECT_NEAR(jl->stage_values(0)[0], u[0], 1e-9);
       EXPECT_NEAR(jl->stage_values(0)[1], u[1], 1e-9);
+    }
+  }
+}
+
+// ---- Three and more robots ----------------------------------------------------------------
+
+// A one-shot n-player game: every joint action (row-major, player 0 most significant) pays
+// u(actions, player) and ends the episode, so one visit per entry with alpha = 1 gives Q = r.
+StochasticGame one_shot_nplayer(const std::vector<int>& na,
+                                const std::function<Rational(const std::vector<int>&, int)>& u) {
+  const int n = static_cast<int>(na.size());
+  StochasticGameBuilder b(n, {"a0", "a1", "a2", "a3"}, {"s", "t"}, Rational(9, 10));
+  std::vector<int> s(n, 0), t(n, 1);
+  std::vector<std::vector<std::uint8_t>> legal(n);
+  int joints = 1;
+  for (int p = 0; p < n; ++p) {
+    for (int a = 0; a < na[p]; ++a) legal[p].push_back(static_cast<std::uint8_t>(a));
+    joints *= na[p];
+  }
+  StateId ss = b.add_state(s, false, legal);
+  StateId tt = b.add_state(t, true, {});
+  b.set_start(ss);
+  for (int j = 0; j < joints; ++j) {
+    std::vector<int> act(n);
+    for (int p = n - 1, rest = j; p >= 0; --p) {
+      act[p] = rest % na[p];
+      rest /= na[p];
+    }
+    std::vector<Rational> r;
+    for (int p = 0; p < n; ++p) r.push_back(u(act, p));
+    b.add_outcome(ss, j, tt, 1, r);
+  }
+  return b.build();
+}
+
+// Copies the one-shot table into the learner: one update per joint action with alpha = 1.
+void fill_one_shot(Learner& l, const StochasticGame& g) {
+  for (int j = 0; j < g.num_joint_actions(0); ++j)
+    l.update(0, j, g.outcome_kind(g.transitions(0, j)[0].kind).reward, 1);
+}
+
+NormalFormGame<double> stage_of(const Learner& l, const StochasticGame& g) {
+  std::vector<int> na;
+  for (int p = 0; p < g.num_players(); ++p) na.push_back(g.num_actions(0, p));
+  NormalFormGame<double> stage(na);
+  for (int j = 0; j < g.num_joint_actions(0); ++j)
+    for (int p = 0; p < g.num_players(); ++p) stage.payoff(j, p) = l.q(0, j, p);
+  return stage;
+}
+
+// Each player i of three has two actions; its payoff depends on its own action a and the
+// coalition's joint action (b, c) of the two others (in player order) through the same table
+//   M[a][2b + c]:  a = 0: 2, -1, 4, 3;  a = 1: -1, 1, -2, 1.
+// Mixing x on action 0 guarantees min(3x - 1, 1 - 2x, 6x - 2, 1 + 2x): the first two cross at
+// x = 2/5 with 1/5, the others are larger there (2/5, 9/5), and moving x lowers one of the
+// first two, so each player's Foe-Q value is 1/5 with the maximin strategy (2/5, 3/5).
+Rational coalition_table(const std::vector<int>& act, int player) {
+  static const int m[2][4] = {{2, -1, 4, 3}, {-1, 1, -2, 1}};
+  int b = -1, c = -1;
+  for (int p = 0; p < 3; ++p)
+    if (p != player) (b < 0 ? b : c) = act[p];
+  return m[act[player]][2 * b + c];
+}
+
+TEST(FoeQ, ThreeRobotsEachPlaysMaximinAgainstTheCoalition) {
+  auto g = one_shot_nplayer({2, 2, 2}, coalition_table);
+  LearnerOptions o;
+  o.algorithm = Algorithm::kFoeQ;
+  auto learner = make_learner(g, o);
+  fill_one_shot(*learner, g);
+  std::vector<double> sigma(6);
+  learner->stage_strategies(0, sigma);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(values_of(*learner)[i], 0.2, 1e-9) << i;
+    EXPECT_NEAR(sigma[2 * i], 0.4, 1e-9) << i;
+    auto lp = coalition_maximin(stage_of(*learner, g), i);
+    EXPECT_NEAR(lp.value, 0.2, 1e-9) << i;
+    EXPECT_NEAR(lp.strategy[0], 0.4, 1e-7) << i;
+  }
+}
+
+// Two independent methods on random tables of 3 and 4 players: Foe-Q's values (Lemke-Howson
+// on player i against the coalition) equal the LP's coalition maximin, and its strategy
+// guarantees the value against every joint action of the others. For two players the LP
+// equals solve_zero_sum's value.
+TEST(FoeQ, CoalitionValuesAgreeWithTheLinearProgramOnRandomTables) {
+  Rng rng(31);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 2 + static_cast<int>(rng.uniform_int(3));
+    std::vector<int> na;
+    for (int p = 0; p < n; ++p) na.push_back(2 + static_cast<int>(rng.uniform_int(n == 4 ? 1 : 2)));
+    std::vector<int> table;
+    int joints = 1;
+    for (int a : na) joints *= a;
+    for (int k = 0; k < joints * n; ++k) table.push_back(static_cast<int>(rng.uniform_int(21)) - 10);
+    auto g = one_shot_nplayer(na, [&](const std::vector<int>& act, int p) {
+      int j = 0;
+      for (int q = 0; q < n; ++q) j = j * na[q] + act[q];
+      return Rational(table[static_cast<std::size_t>(j * n + p)]);
+    });
+    LearnerOptions o;
+    o.algorithm = Algorithm::kFoeQ;
+    auto learner = make_learner(g, o);
+    fill_one_shot(*learner, g);
+    auto stage = stage_of(*learner, g);
+    std::vector<double> sigma(std::accumulate(na.begin(), na.end(), std::size_t{0}));
+    learner->stage_strategies(0, sigma);
+    std::size_t first = 0;
+    for (int i = 0; i < n; ++i) {
+      const double v = values_of(*learner)[i];
+      auto lp = coalition_maximin(stage, i);
+      EXPECT_NEAR(lp.value, v, 1e-7) << "trial " << trial << " player " << i;
+      if (n == 2 && i == 0) {
+        EXPECT_NEAR(solve_zero_sum(stage).value, v, 1e-7) << "trial " << trial;
+      }
+      // Against each coalition action (profiles with player i on its action 0) the mix earns >= v.
+      for (int j = 0; j < joints; ++j) {
+        std::vector<int> act(n);
+        for (int p = n - 1, rest = j; p >= 0; --p) {
+          act[p] = rest % na[p];
+          rest /= na[p];
+        }
+        if (act[i] != 0) continue;
+        double earned = 0;
+        for (int a = 0; a < na[i]; ++a) {
+          act[i] = a;
+          int k = 0;
+          for (int q = 0; q < n; ++q) k = k * na[q] + act[q];
+          earned += sigma[first + a] * stage.payoff(k, i);
+        }
+        EXPECT_GE(earned, v - 1e-9) << "trial " << trial << " player " << i;
+      }
+      first += static_cast<std::size_t>(na[i]);
+    }
+  }
+}
+
+// CE-Q with three robots: chicken between robots 1 and 2 ((C,C) 6,6; (C,D) 2,7; (D,C) 7,2;
+// (D,D) 0,0, whatever robot 3 does), robot 3 has two actions and is always paid 10. Robot 3
+// is indifferent, so the correlated equilibria are the distributions whose (1,2)-marginal is
+// a CE of chicken (derivation in CeQ.ChickenUnderTheFourObjectives). Utilitarian: the
+// marginal 1/2, 1/4, 1/4, 0 (5.25 each, 10 for robot 3). Egalitarian: robot 3's 10 is never
+// the minimum, so the best CE for min(u1, u2) of chicken: 5.25 each by symmetry. Republican:
+// robot 3's 10 beats anything chicken pays (at most 7): 10. Libertarian: each robot's own
+// best CE is worth 7 to robots 1 and 2 and 10 to robot 3.
+TEST(CeQ, ThreeRobotsChickenWithAnIndifferentThirdRobot) {
+  const int chicken[2][2][2] = {{{6, 6}, {2, 7}}, {{7, 2}, {0, 0}}};
+  auto g = one_shot_nplayer({2, 2, 2}, [&](const std::vector<int>& a, int p) {
+    return Rational(p == 2 ? 10 : chicken[a[0]][a[1]][p]);
+  });
+  auto run = [&](Algorithm a) {
+    LearnerOptions o;
+    o.algorithm = a;
+    auto l = make_learner(g, o);
+    fill_one_shot(*l, g);
+    return l;
+  };
+  auto u = run(Algorithm::kCeqUtilitarian);
+  std::vector<double> joint(8);
+  u->stage_joint_policy(0, joint);
+  const double marginal[4] = {0.5, 0.25, 0.25, 0};
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(joint[2 * k] + joint[2 * k + 1], marginal[k], 1e-7) << k;
+  EXPECT_NEAR(values_of(*u)[0], 5.25, 1e-7);
+  EXPECT_NEAR(values_of(*u)[1], 5.25, 1e-7);
+  EXPECT_NEAR(values_of(*u)[2], 10, 1e-9);
+  EXPECT_LE(correlated_regret(stage_of(*u, g), joint), 1e-7);
+  auto e = run(Algorithm::kCeqEgalitarian);
+  EXPECT_NEAR(std::min(values_of(*e)[0], values_of(*e)[1]), 5.25, 1e-7);
+  auto r = run(Algorithm::kCeqRepublican);
+  EXPECT_NEAR(values_of(*r)[2], 10, 1e-9);
+  auto l = run(Algorithm::kCeqLibertarian);
+  EXPECT_NEAR(values_of(*l)[0], 7, 1e-7);
+  EXPECT_NEAR(values_of(*l)[1], 7, 1e-7);
+  EXPECT_NEAR(values_of(*l)[2], 10, 1e-9);
+}
+
+// Every pure Nash equilibrium is a correlated equilibrium, so on random 3-player tables each
+// CE-Q objective's optimum is at least its value at every pure equilibrium, and the
+// distribution it plays has no profitable deviation.
+TEST(CeQ, ThreeRobotsObjectivesDominateEveryPureEquilibrium) {
+  Rng rng(12);
+  int with_pure = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<int> table;
+    for (int k = 0; k < 27 * 3; ++k) table.push_back(static_cast<int>(rng.uniform_int(9)) - 4);
+    auto g = one_shot_nplayer({3, 3, 3}, [&](const std::vector<int>& a, int p) {
+      return Rational(table[static_cast<std::size_t>((a[0] * 9 + a[1] * 3 + a[2]) * 3 + p)]);
+    });
+    for (auto algo : {Algorithm::kCeqUtilitarian, Algorithm::kCeqEgalitarian, Algorithm::kCeqRepublican,
+                      Algorithm::kCeqLibertarian}) {
+      LearnerOptions o;
+      o.algorithm = algo;
+      auto l = make_learner(g, o);
+      fill_one_shot(*l, g);
+      auto stage = stage_of(*l, g);
+      auto v = values_of(*l);
+      auto objective = [&](const std::vector<double>& u) {
+        switch (algo) {
+          case Algorithm::kCeqUtilitarian:
+            return u[0] + u[1] + u[2];
+          case Algorithm::kCeqEgalitarian:
+            return std::min({u[0], u[1], u[2]});
+          case Algorithm::kCeqRepublican:
+            return std::max({u[0], u[1], u[2]});
+          default:
+            return 0.0;
+        }
+      };
+      std::vector<double> mine(v.begin(), v.end());
+      if (algo != Algorithm::kCeqLibertarian) {
+        std::vector<double> joint(27);
+        l->stage_joint_policy(0, joint);
+        EXPECT_LE(correlated_regret(stage, joint), 1e-7) << trial;
+      }
+      auto pure = pure_equilibria(stage);
+      with_pure += algo == Algorithm::kCeqUtilitarian && !pure.empty() ? 1 : 0;
+      for (const auto& eq : pure) {
+        const auto& w = eq.payoffs;
+        if (algo == Algorithm::kCeqLibertarian) {
+          for (int p = 0; p < 3; ++p) EXPECT_GE(mine[p], w[p] - 1e-7) << trial << " player " << p;
+        } else {
+          EXPECT_GE(objective(mine), objective(w) - 1e-7) << trial << " " << algorithm_name(algo);
+        }
+      }
+    }
+  }
+  EXPECT_GT(with_pure, 10);
+}
+
+// Nash-Q, Friend-Q, independent Q and WoLF-PHC with three robots. A prisoner's dilemma of
+// three: each robot is paid 2 for every other robot that cooperates (action 0) and 1 for
+// defecting itself, so defecting dominates and the one equilibrium is (D, D, D), worth 1 to
+// each; Friend-Q's best joint action for each robot is the others cooperating while it
+// defects (5); under uniform exploration of the others an own-action learner sees
+// Q(C) = 2, Q(D) = 3 (one shot).
+TEST(Learners, ThreeRobotsPrisonersDilemma) {
+  auto g = one_shot_nplayer({2, 2, 2}, [](const std::vector<int>& a, int p) {
+    int others = 0;
+    for (int q = 0; q < 3; ++q) others += q != p && a[q] == 0 ? 1 : 0;
+    return Rational(2 * others + (a[p] == 1 ? 1 : 0));
+  });
+  LearnerOptions o;
+  auto nash = make_learner(g, o);
+  fill_one_shot(*nash, g);
+  std::vector<double> sigma(6);
+  nash->stage_strategies(0, sigma);
+  EXPECT_EQ(sigma, (std::vector<double>{0, 1, 0, 1, 0, 1}));
+  for (int p = 0; p < 3; ++p) EXPECT_EQ(values_of(*nash)[p], 1);
+  Rng rng(3);
+  EXPECT_EQ(nash->exploit(0, rng), 7);
+
+  o.algorithm = Algorithm::kFriendQ;
+  auto friends = make_learner(g, o);
+  fill_one_shot(*friends, g);
+  for (int p = 0; p < 3; ++p) EXPECT_EQ(values_of(*friends)[p], 5);
+
+  for (auto algo : {Algorithm::kIndependentQ, Algorithm::kWolfPhc}) {
+    o.algorithm = algo;
+    auto l = make_learner(g, o);
+    explore(*l, g, 60000, 9);
+    for (int p = 0; p < 3; ++p) {
+      // q(s, joint, p) reads player p's own-action value; joint 0 is all C, joint 7 all D.
+      EXPECT_NEAR(l->q(0, 0, p), 2, 0.1) << algorithm_name(algo);
+      EXPECT_NEAR(l->q(0, 7, p), 3, 0.1) << algorithm_name(algo);
+    }
+    l->stage_strategies(0, sigma);
+    for (int p = 0; p < 3; ++p) EXPECT_NEAR(sigma[2 * p] + sigma[2 * p + 1], 1, 1e-12);
+    if (algo == Algorithm::kIndependentQ) {
+      EXPECT_EQ(l->exploit(0, rng), 7);
     }
   }
 }

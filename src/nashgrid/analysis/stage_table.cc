@@ -7,6 +7,7 @@
 #include "nashgrid/analysis/exact_linear.h"
 #include "nashgrid/analysis/policy_evaluation.h"
 #include "nashgrid/equilibrium/bimatrix.h"
+#include "nashgrid/equilibrium/pure.h"
 #include "nashgrid/equilibrium/vertex_enumeration.h"
 
 namespace nashgrid {
@@ -60,6 +61,13 @@ StageTable stage_table(const StochasticGame& game, const Certificate& certificat
         bm.B(i, j) = t.q[(static_cast<std::size_t>(i) * C + j) * 2 + 1];
       }
     t.equilibria = extreme_equilibria(bm);
+  } else {
+    // n players: the pure stage equilibria, exactly (the mixed ones have no finite exact list).
+    std::vector<int> na;
+    for (int p = 0; p < n; ++p) na.push_back(game.num_actions(s, p));
+    NormalFormGame<Rational> nf(na);
+    std::copy(t.q.begin(), t.q.end(), nf.payoffs().begin());
+    t.equilibria = pure_equilibria(nf);
   }
   for (std::size_t k = 0; k < t.equilibria.size(); ++k)
     if (t.equilibria[k].strategies == own) t.chosen = static_cast<int>(k);

@@ -19,7 +19,8 @@ struct StageTable {
   StateId state = -1;
   std::vector<std::vector<std::string>> action_names;  // per player, its legal actions
   std::vector<Rational> q;                             // [joint * n + p], exact
-  // Every extreme stage equilibrium of q (two players; for more, only the profile's own).
+  // Every extreme stage equilibrium of q (two players; for more, every pure one), and the
+  // profile's own if it is none of them.
   std::vector<Equilibrium<Rational>> equilibria;
   int chosen = -1;               // index in `equilibria` of the profile's strategies at the state
   std::vector<Rational> values;  // the profile's values at the state

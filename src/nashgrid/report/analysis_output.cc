@@ -80,19 +80,23 @@ json state_json(const AnalysisReport& a, StateId s, const NumberStyle& ns) {
       return rows;
     });
   } else {
+    // n players: every player's actions, the joint actions named (row-major, robot 1 most
+    // significant) and q[joint][player] in the same order.
     o["actions"] = t.action_names;
+    json joints = json::array();
+    for (int j = 0; j < g.num_joint_actions(s); ++j) {
+      json names = json::array();
+      auto local = g.local_actions(s, j);
+      for (int p = 0; p < n; ++p) names.push_back(t.action_names[p][local[p]]);
+      joints.push_back(names);
+    }
+    o["joint_actions"] = joints;
     ns.put(o, "q", [&](bool dec) {
       json list = json::array();
       for (int j = 0; j < g.num_joint_actions(s); ++j) {
-        json e;
-        json names = json::array();
-        auto local = g.local_actions(s, j);
-        for (int p = 0; p < n; ++p) names.push_back(t.action_names[p][local[p]]);
-        e["actions"] = names;
         std::vector<Rational> cell(t.q.begin() + static_cast<std::ptrdiff_t>(j) * n,
                                    t.q.begin() + static_cast<std::ptrdiff_t>(j + 1) * n);
-        e["payoffs"] = vec(cell, ns.exact, dec);
-        list.push_back(e);
+        list.push_back(vec(cell, ns.exact, dec));
       }
       return list;
     });
@@ -210,43 +214,74 @@ std::string pad(const std::string& s, std::size_t w) {
   return s.size() >= w ? s : s + std::string(w - s.size(), ' ');
 }
 
-std::string render_table(const StochasticGame& g, const StageTable& t) {
-  const int R = static_cast<int>(t.action_names[0].size()), C = static_cast<int>(t.action_names[1].size());
-  // A cell is marked * when it is a pure stage equilibrium, and # when it is the chosen one.
-  std::vector<std::vector<std::string>> cell(R, std::vector<std::string>(C));
-  for (int i = 0; i < R; ++i)
-    for (int j = 0; j < C; ++j) {
-      const auto& a = t.q[(static_cast<std::size_t>(i) * C + j) * 2];
-      const auto& b = t.q[(static_cast<std::size_t>(i) * C + j) * 2 + 1];
-      cell[i][j] = exact_text(a) + ", " + exact_text(b);
-    }
-  for (std::size_t k = 0; k < t.equilibria.size(); ++k) {
-    const auto& e = t.equilibria[k];
-    int pi = -1, pj = -1;
-    for (int i = 0; i < R; ++i)
-      if (e.strategies[0][i] == 1) pi = i;
-    for (int j = 0; j < C; ++j)
-      if (e.strategies[1][j] == 1) pj = j;
-    if (pi >= 0 && pj >= 0) cell[pi][pj] += static_cast<int>(k) == t.chosen ? " #" : " *";
-  }
+// A grid with row and column headers, every column as wide as its widest entry.
+std::string render_grid(const std::vector<std::string>& rows, const std::vector<std::string>& cols,
+                        const std::vector<std::vector<std::string>>& cell) {
+  const int R = static_cast<int>(rows.size()), C = static_cast<int>(cols.size());
   std::size_t w0 = 0;
-  for (const auto& s : t.action_names[0]) w0 = std::max(w0, s.size());
+  for (const auto& s : rows) w0 = std::max(w0, s.size());
   std::vector<std::size_t> w(C);
   for (int j = 0; j < C; ++j) {
-    w[j] = t.action_names[1][j].size();
+    w[j] = cols[j].size();
     for (int i = 0; i < R; ++i) w[j] = std::max(w[j], cell[i][j].size());
   }
   std::string out = "  " + pad("", w0) + " |";
-  for (int j = 0; j < C; ++j) out += " " + pad(t.action_names[1][j], w[j]) + " |";
+  for (int j = 0; j < C; ++j) out += " " + pad(cols[j], w[j]) + " |";
   out += "\n  " + std::string(w0, '-') + "-+";
   for (int j = 0; j < C; ++j) out += std::string(w[j] + 2, '-') + "+";
   out += "\n";
   for (int i = 0; i < R; ++i) {
-    out += "  " + pad(t.action_names[0][i], w0) + " |";
+    out += "  " + pad(rows[i], w0) + " |";
     for (int j = 0; j < C; ++j) out += " " + pad(cell[i][j], w[j]) + " |";
     out += "\n";
   }
-  (void)g;
+  return out;
+}
+
+// The joint action of a pure equilibrium (-1 if it mixes), in s's joint numbering.
+int pure_joint(const StochasticGame& g, StateId s, const Equilibrium<Rational>& e) {
+  std::vector<int> local;
+  for (const auto& st : e.strategies) {
+    auto one = std::find(st.begin(), st.end(), Rational(1));
+    if (one == st.end()) return -1;
+    local.push_back(static_cast<int>(one - st.begin()));
+  }
+  return g.joint_index(s, local);
+}
+
+// The Nash Q table of s: for two players rows robot 1, columns robot 2; for n players one
+// block per action of robots 1..n-2 (Gambit's n-player tables), rows robot n-1, columns robot
+// n. An entry lists every robot's Q-value, marked * when it is a pure stage equilibrium and #
+// when it is the one played.
+std::string render_table(const StochasticGame& g, StateId s, const StageTable& t) {
+  const int n = g.num_players();
+  std::vector<std::string> mark(static_cast<std::size_t>(g.num_joint_actions(s)));
+  for (std::size_t k = 0; k < t.equilibria.size(); ++k)
+    if (int j = pure_joint(g, s, t.equilibria[k]); j >= 0)
+      mark[j] = static_cast<int>(k) == t.chosen ? " #" : " *";
+  const auto& rows = t.action_names[n - 2];
+  const auto& cols = t.action_names[n - 1];
+  const int R = static_cast<int>(rows.size()), C = static_cast<int>(cols.size());
+  const int blocks = g.num_joint_actions(s) / (R * C);
+  std::string out;
+  for (int b = 0; b < blocks; ++b) {
+    if (n > 2) {
+      auto local = g.local_actions(s, b * R * C);
+      out += "  ";
+      for (int p = 0; p + 2 < n; ++p)
+        out += (p ? ", " : "") + g.player_names()[p] + " " + t.action_names[p][local[p]];
+      out += ":\n";
+    }
+    std::vector<std::vector<std::string>> cell(R, std::vector<std::string>(C));
+    for (int i = 0; i < R; ++i)
+      for (int j = 0; j < C; ++j) {
+        const int joint = (b * R + i) * C + j;
+        for (int p = 0; p < n; ++p)
+          cell[i][j] += (p ? ", " : "") + exact_text(t.q[static_cast<std::size_t>(joint) * n + p]);
+        cell[i][j] += mark[joint];
+      }
+    out += render_grid(rows, cols, cell);
+  }
   return out;
 }
 
@@ -271,18 +306,14 @@ std::string render_text_impl(const AnalysisReport& a) {
     if (n == 2) {
       out += "Nash Q table (rows " + g.player_names()[0] + ", columns " + g.player_names()[1] +
              "; entries: their Q-values; * a pure stage equilibrium, # the one played):\n";
-      out += render_table(g, t);
     } else {
-      out += "Nash Q values per joint action:\n";
-      for (int j = 0; j < g.num_joint_actions(s); ++j) {
-        auto local = g.local_actions(s, j);
-        out += "  (";
-        for (int p = 0; p < n; ++p) out += (p ? ", " : "") + t.action_names[p][local[p]];
-        out += "):";
-        for (int p = 0; p < n; ++p) out += " " + exact_text(t.q[static_cast<std::size_t>(j) * n + p]);
-        out += "\n";
-      }
+      out += "Nash Q table, one block per action of ";
+      for (int p = 0; p + 2 < n; ++p) out += (p ? (p + 3 == n ? " and " : ", ") : "") + g.player_names()[p];
+      out += " (rows " + g.player_names()[n - 2] + ", columns " + g.player_names()[n - 1] +
+             "; entries: the Q-values of all " + std::to_string(n) +
+             " robots; * a pure stage equilibrium, # the one played):\n";
     }
+    out += render_table(g, s, t);
     out += fmt::format("Stage equilibria ({}):\n", t.equilibria.size());
     for (std::size_t k = 0; k < t.equilibria.size(); ++k) {
       const auto& e = t.equilibria[k];

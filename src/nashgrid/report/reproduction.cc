@@ -66,6 +66,7 @@ ReproductionSummary reproduce_paper(const ReproductionOptions& options, std::ost
   write_analysis_sections(ctx);
   write_viewer_section(ctx);
   write_learning_sections(ctx);
+  write_more_robots_section(ctx);
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   html.begin_section("settings", "Settings of this run");

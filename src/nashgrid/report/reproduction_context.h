@@ -34,5 +34,7 @@ void write_analysis_sections(ReproductionContext& ctx);
 void write_viewer_section(ReproductionContext& ctx);
 // The learning experiments and the future work.
 void write_learning_sections(ReproductionContext& ctx);
+// Three and four robots: the new built-ins solved, compared with two robots, and learned.
+void write_more_robots_section(ReproductionContext& ctx);
 
 }  // namespace nashgrid

@@ -25,7 +25,7 @@ robots:
     goals: d
 rules:
   blocked_moves: unavailable
-  stay_action: false
+  stay_action: true        # a robot may wait (Stay), as in MAPF
   collide_in_goals: false   # a corner holds any number of robots
   swap: pass
   end: all

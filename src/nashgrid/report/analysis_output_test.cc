@@ -86,7 +86,8 @@ TEST(AnalysisOutput, ThreeRobotsJsonNamesJointActionsAndQByJointThenPlayer) {
   for (int k = 0; k < g.num_joint_actions(s); ++k) {
     auto local = g.local_actions(s, k);
     for (int p = 0; p < 3; ++p) {
-      EXPECT_EQ(st["joint_actions"][k][p].get<std::string>(), g.action_names()[g.legal_actions(s, p)[local[p]]]);
+      EXPECT_EQ(st["joint_actions"][k][p].get<std::string>(),
+                g.action_names()[g.legal_actions(s, p)[local[p]]]);
       EXPECT_EQ(st["q"][k][p].get<std::string>(), to_string(t.q[static_cast<std::size_t>(k) * 3 + p]));
     }
   }

@@ -117,7 +117,8 @@ std::string stopped_text(const Solved& s, const PathFacts& f) {
   std::vector<std::string> who;
   for (int p = 0; p < s.game.num_players(); ++p)
     if (f.stopped[p] > 0)
-      who.push_back(fmt::format("{} ({} step{})", s.game.player_names()[p], f.stopped[p], f.stopped[p] > 1 ? "s" : ""));
+      who.push_back(
+          fmt::format("{} ({} step{})", s.game.player_names()[p], f.stopped[p], f.stopped[p] > 1 ? "s" : ""));
   return who.empty() ? "no robot is stopped on the way" : "stopped on the way: " + list_text(who);
 }
 
@@ -139,7 +140,8 @@ json solved_json(const Solved& s, const PathFacts& f) {
 }
 
 // Learning: every algorithm on a three-robot built-in, NashConv of the learned profile.
-void learn(ReproductionContext& ctx, const StochasticGame& g, const std::string& name, HtmlTable& t, json& out) {
+void learn(ReproductionContext& ctx, const StochasticGame& g, const std::string& name, HtmlTable& t,
+           json& out) {
   const bool quick = ctx.options.quick;
   CompareConfig cc;
   cc.seeds = quick ? 1 : std::min(ctx.seeds, 2);
@@ -179,9 +181,12 @@ void learn(ReproductionContext& ctx, const StochasticGame& g, const std::string&
                      {"nash_conv_max", a.nash_conv_max}});
       }
     } catch (const Error& e) {
-      t.rows.push_back(
-          {HtmlCell::row_header(name), {algorithm_name(algo)}, {std::to_string(one.base.steps)}, {"could not run"},
-           {e.what()}, {""}});
+      t.rows.push_back({HtmlCell::row_header(name),
+                        {algorithm_name(algo)},
+                        {std::to_string(one.base.steps)},
+                        {"could not run"},
+                        {e.what()},
+                        {""}});
     }
   }
   out["learning"] = j;
@@ -202,12 +207,19 @@ void write_more_robots_section(ReproductionContext& ctx) {
   json numbers = json::object();
   HtmlTable exact;
   exact.id = "more-robots-exact";
-  exact.caption = "Exact analysis (Nash value iteration, selection first:0, certified in rational arithmetic)";
-  exact.header = {"scenario", "robots", "states", "start values", "equilibrium play at the start",
-                  "equilibrium path from the start", "certificate"};
+  exact.caption =
+      "Exact analysis (Nash value iteration, selection first:0, certified in rational arithmetic)";
+  exact.header = {"scenario",
+                  "robots",
+                  "states",
+                  "start values",
+                  "equilibrium play at the start",
+                  "equilibrium path from the start",
+                  "certificate"};
   HtmlTable learned;
   learned.id = "more-robots-learning";
-  learned.header = {"scenario", "algorithm", "steps per run", "seeds at an exact start-state equilibrium",
+  learned.header = {"scenario",        "algorithm",
+                    "steps per run",   "seeds at an exact start-state equilibrium",
                     "NashConv (mean)", "NashConv (max)"};
   std::vector<std::string> findings;
   for (const auto& [original, more] : {std::pair<std::string, std::string>{"paper-1", "drones-3"},
@@ -255,17 +267,18 @@ void write_more_robots_section(ReproductionContext& ctx) {
   ctx.html.table(exact);
   for (const auto& f : findings) ctx.html.paragraph(f);
 
-  // room-4: learned only; its exact analysis (28,016 states, up to 256 joint actions each)
-  // is not part of the report's bounded run, and the quick run leaves out its learning too
-  // (NashConv over the whole game alone takes about half a minute).
+  // room-4: learned only; its exact analysis (28,016 states, up to 625 joint actions each,
+  // about a minute) is not part of the report's bounded run, and the quick run leaves out its
+  // learning too (NashConv over the whole game alone takes about half a minute).
   {
     StochasticGame g = compile(load_scenario("room-4"));
     json entry;
     entry["states"] = g.num_states();
     entry["joint_actions"] = g.total_joint_actions();
-    std::string text = fmt::format("room-4 has {} states and {} joint actions; its exact analysis is not part "
-                                   "of this bounded run. ",
-                                   g.num_states(), g.total_joint_actions());
+    std::string text = fmt::format(
+        "room-4 has {} states and {} joint actions; its exact analysis is not part "
+        "of this bounded run. ",
+        g.num_states(), g.total_joint_actions());
     if (ctx.options.quick) {
       text += "Its learning runs in the full report (without --quick).";
     } else {

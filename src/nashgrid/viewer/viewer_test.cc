@@ -58,7 +58,8 @@ rules: {stay_action: true}
 TEST(ViewData, BuiltinsCarryTheGameThePathAndTheExactTables) {
   for (const auto& name : builtin_scenario_names()) {
     SCOPED_TRACE(name);
-    // Four robots (room-4, 28,016 states) take minutes to analyze: not in a unit test.
+    // Four robots (room-4, 28,016 states, 2.6 million joint actions) take about a minute to
+    // analyze: not in a unit test.
     if (load_scenario(name).num_robots() > 3) continue;
     Solved s(load_scenario(name));
     ViewInput in;

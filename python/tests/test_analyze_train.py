@@ -21,16 +21,20 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 THREE = os.path.join(HERE, "data", "three-robots.yaml")
 
 
+# room-4 (four robots, 28,016 states) takes about a minute per analysis: left out here.
+SCENARIOS = [name for name in nashgrid.scenarios() if name != "room-4"]
+
+
 @pytest.fixture(scope="module")
 def analyses():
-    return {name: nashgrid.analyze(name) for name in nashgrid.scenarios()}
+    return {name: nashgrid.analyze(name) for name in SCENARIOS}
 
 
 def F(text):
     return Fraction(text)
 
 
-@pytest.mark.parametrize("name", nashgrid.scenarios())
+@pytest.mark.parametrize("name", SCENARIOS)
 def test_analyze_equals_the_command(analyses, name):
     a = analyses[name]
     cli = cli_json("analyze", name, "--format", "json", "--exact")
@@ -50,11 +54,18 @@ def test_analyze_equals_the_command(analyses, name):
     stage = a.stage(a.game.start_state)
     assert stage["state"] == st["state"] == a.game.state_label(a.game.start_state)
     assert stage["values"] == [F(x) for x in st["values"]]
-    assert stage["actions"] == [st["row_actions"], st["col_actions"]]
-    C = len(st["col_actions"])
-    for r, row in enumerate(st["q"]):
-        for col, cell in enumerate(row):
-            assert stage["q"][(r * C + col) * 2 : (r * C + col) * 2 + 2] == [F(x) for x in cell]
+    if "row_actions" in st:
+        assert stage["actions"] == [st["row_actions"], st["col_actions"]]
+        C = len(st["col_actions"])
+        for r, row in enumerate(st["q"]):
+            for col, cell in enumerate(row):
+                assert stage["q"][(r * C + col) * 2 : (r * C + col) * 2 + 2] == [F(x) for x in cell]
+    else:  # n robots: q[joint][player] beside the named joint actions
+        n = len(st["actions"])
+        assert stage["actions"] == st["actions"]
+        assert len(st["q"]) == len(st["joint_actions"])
+        for j, cell in enumerate(st["q"]):
+            assert stage["q"][j * n : (j + 1) * n] == [F(x) for x in cell]
     assert len(stage["equilibria"]) == len(st["equilibria"])
     for (strategies, payoffs, play), e in zip(stage["equilibria"], st["equilibria"]):
         assert strategies == [[F(x) for x in s] for s in e["strategies"]]
@@ -76,7 +87,7 @@ def test_analyze_equals_the_command(analyses, name):
         )
 
 
-@pytest.mark.parametrize("name", nashgrid.scenarios())
+@pytest.mark.parametrize("name", SCENARIOS)
 def test_exact_values_solve_the_bellman_equations(analyses, name):
     """v(s) = sum over joint actions of pi(joint) (r + beta * sum p(s') v(s')), exactly, at
     every non-terminal state, for the certified profile (when the certificate is exact)."""

@@ -128,7 +128,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios_data.cc
   COMMENT "Embedding the built-in scenarios" VERBATIM)
 target_sources(nashgrid_scenario PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios_data.cc)
 nashgrid_layer(game DEPS nashgrid_scenario)
-nashgrid_layer(analysis DEPS nashgrid_game nashgrid_equilibrium)
+nashgrid_layer(analysis DEPS nashgrid_game nashgrid_equilibrium Threads::Threads)
 nashgrid_layer(learning DEPS nashgrid_game nashgrid_equilibrium)
 nashgrid_layer(experiment DEPS nashgrid_learning nashgrid_analysis Threads::Threads
                PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt-header-only)

@@ -187,6 +187,19 @@ Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, 
   return best;
 }
 
+std::size_t certificate_memory(const StochasticGame& game) {
+  const auto S = static_cast<std::size_t>(game.num_states());
+  const auto n = static_cast<std::size_t>(game.num_players());
+  std::size_t actions = 0;
+  for (StateId s = 0; s < game.num_states(); ++s)
+    for (int p = 0; p < game.num_players(); ++p) actions += static_cast<std::size_t>(game.num_actions(s, p));
+  // A value or probability: an mpq_t (32 bytes) and its limbs on the heap (about 64 bytes
+  // with allocator overhead for the few-hundred-bit values of discounted paths); per state
+  // the evaluation keeps a reward vector, a successor map and an adjacency list (~400 bytes).
+  // Two certificates are alive at a time (the best so far and the candidate).
+  return 2 * (S * n * 96 + actions * 96 + S * n * 8) + S * (400 + n * 96);
+}
+
 std::string decimal_upper_bound(const Rational& x) {
   if (sgn(x) <= 0) return "0";
   // The exponent e with 10^e <= x < 10^(e+1), from the double, then made exact.

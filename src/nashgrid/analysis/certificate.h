@@ -49,6 +49,10 @@ struct Certificate {
 // x <= the number written); "0" for x <= 0.
 std::string decimal_upper_bound(const Rational& x);
 
+// Bytes certify() needs at most for this game (exact values and profile, the exact
+// evaluation's Markov chain), estimated without allocating; calibrated on the open rooms.
+std::size_t certificate_memory(const StochasticGame& game);
+
 // Checks an exact profile as it is.
 Certificate certify_exact(const StochasticGame& game, const ExactPolicy& policy);
 

@@ -1,7 +1,11 @@
 // Nash value iteration (Hu & Wellman 2003, "Nash Q-learning for general-sum stochastic
 // games", JMLR 4, Sec. 3; the paper's eq. 3): Q^i(s,a) = r^i(s,a) + beta sum_s' p(s'|s,a)
 // v^i(s'), v(s') the value of the stage equilibrium of Q(s') that a named selection rule
-// picks, iterated (Gauss-Seidel, states in order) to a fixed point.
+// picks, iterated to a fixed point. The sweeps go outwards from the terminal states, level by
+// level (a state's level: the fewest steps to a terminal state), so values flow out in about
+// one sweep where play heads for the goals; within a level the states are independent
+// (Jacobi), which lets threads share a level and gives the same bits for any thread count.
+// The plain sweep in state order (Gauss-Seidel) of the first version stays available.
 //
 // Unlike value iteration for one player, the map is not a contraction: the selected stage
 // equilibrium may jump as Q changes, and a rule can cycle between equilibria forever. Every
@@ -29,7 +33,20 @@ struct NashValueIterationProgress {
 };
 
 struct NashValueIterationOptions {
+  enum class Order {
+    kAuto,    // kStates up to kAutoLevelStates states, kLevels above
+    kLevels,  // outwards from the terminal states (plan_sweeps), threads within a level
+    kStates,  // Gauss-Seidel in state order, one thread (the original sweep)
+  };
+  // Where several stationary points are self-consistent (ties between symmetric equilibria
+  // off the path of play, as in states 6,8 of hu-wellman-gg1), the two orders may stop at
+  // different ones, both exact equilibria; small games keep the original order so that their
+  // analyses stay as they were.
+  static constexpr StateId kAutoLevelStates = 100;
   SelectionRule selection;
+  Order order = Order::kAuto;
+  int threads = 1;           // kLevels: worker threads (0: all cores); the result does not depend on it
+  bool keep_q = true;        // keep the double Q table in the result (kStates needs it)
   double tolerance = 1e-13;  // on the largest change of a value, relative to max(1, |v|)
   // Sweep budget; 0: sweep_budget(discount, tolerance).
   int max_iterations = 0;
@@ -69,6 +86,19 @@ struct NashValueIterationResult {
 
 NashValueIterationResult nash_value_iteration(const StochasticGame& game,
                                               const NashValueIterationOptions& options);
+
+// Bytes nash_value_iteration will allocate for this game (values, policy, Q if kept,
+// oscillation tracking, the sweep plan), for refusing a game before allocating.
+std::size_t nash_value_iteration_memory(const StochasticGame& game, const NashValueIterationOptions& options);
+
+// The order of the level sweeps: non-terminal states by the fewest steps (under any joint
+// actions) to a terminal state, ties in state order; states that reach no terminal state last.
+struct SweepPlan {
+  std::vector<StateId> order;
+  std::vector<std::size_t> level_first;  // level l: order[level_first[l] .. level_first[l + 1])
+  std::size_t unreachable = 0;           // states in the last level that reach no terminal state
+};
+SweepPlan plan_sweeps(const StochasticGame& game);
 
 // One Gauss-Seidel sweep over all states (for benchmarks and for callers that iterate
 // themselves); returns the largest value change. `q`, `values` and `policy` are updated.

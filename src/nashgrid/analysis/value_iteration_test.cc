@@ -36,6 +36,7 @@ TEST(NashValueIteration, OscillationOfTheSelectionIsDetectedAndReported) {
   auto g = room(5);
   NashValueIterationOptions o;
   o.selection = SelectionRule::parse("first:0");
+  o.order = NashValueIterationOptions::Order::kStates;
   auto r = nash_value_iteration(g, o);
   EXPECT_FALSE(r.converged);
   ASSERT_EQ(r.outcome, Outcome::kOscillating) << r.describe(g);
@@ -67,6 +68,7 @@ TEST(NashValueIteration, ConvergingRulesAreNotFlaggedAndBudgetsHold) {
     EXPECT_EQ(r.budget, sweep_budget(g.discount(), o.tolerance));
   }
   NashValueIterationOptions o;
+  o.order = NashValueIterationOptions::Order::kStates;
   o.max_iterations = 3;
   auto r = nash_value_iteration(g, o);
   EXPECT_EQ(r.outcome, Outcome::kBudget);

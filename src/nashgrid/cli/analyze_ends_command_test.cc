@@ -64,3 +64,25 @@ TEST(AnalyzeEnds, BudgetOverrideAndNoSearch) {
 
 }  // namespace
 }  // namespace nashgrid
+
+namespace nashgrid {
+namespace {
+
+TEST(AnalyzeEnds, SameBytesForEveryThreadCountAndMemoryRefusal) {
+  // 20,594 states: level sweeps, several chunks per level.
+  const std::string base = "analyze " + room(12) + " --selection first:1 --all-states --format json --exact";
+  CommandResult one = run(base + " --threads 1", false);
+  ASSERT_EQ(one.code, 0);
+  for (const char* t : {" --threads 2", " --threads 3"}) {
+    CommandResult r = run(base + t, false);
+    EXPECT_EQ(r.code, 0);
+    EXPECT_TRUE(r.out == one.out) << t;
+  }
+  CommandResult r = run("analyze " + room(12) + " --selection first:1 --max-memory 10M");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("needs about"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--max-memory"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace nashgrid

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -41,7 +42,48 @@ struct Options {
   bool search = false, no_search = false;
   int max_iterations = 0;
   bool quiet = false;
+  int threads = 0;
+  std::string max_memory;
+  std::string order = "auto";
 };
+
+// "12G", "512M", "3.5GiB", "1000000" (bytes) -> bytes; InputError naming --max-memory otherwise.
+std::size_t parse_bytes(const std::string& text) {
+  std::size_t pos = 0;
+  double x = 0;
+  try {
+    x = std::stod(text, &pos);
+  } catch (const std::exception&) {
+    pos = 0;
+  }
+  std::string unit = text.substr(pos);
+  for (auto& c : unit) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  double scale = 0;
+  if (unit.empty() || unit == "B") scale = 1;
+  if (unit == "K" || unit == "KB" || unit == "KIB") scale = 1024.0;
+  if (unit == "M" || unit == "MB" || unit == "MIB") scale = 1024.0 * 1024;
+  if (unit == "G" || unit == "GB" || unit == "GIB") scale = 1024.0 * 1024 * 1024;
+  if (unit == "T" || unit == "TB" || unit == "TIB") scale = 1024.0 * 1024 * 1024 * 1024;
+  if (pos == 0 || scale == 0 || !(x > 0))
+    throw InputError({"--max-memory", 0, 0, text}, "expected a size such as 12G, 512M or a number of bytes");
+  return static_cast<std::size_t>(x * scale);
+}
+
+std::size_t physical_memory() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page)
+                               : std::size_t{1} << 40;
+}
+
+std::string gib(std::size_t bytes) {
+  char buf[32];
+  const double mib = static_cast<double>(bytes) / (1024.0 * 1024);
+  if (mib < 1024)
+    std::snprintf(buf, sizeof buf, "%.1f MiB", mib);
+  else
+    std::snprintf(buf, sizeof buf, "%.2f GiB", mib / 1024);
+  return buf;
+}
 
 // One line on stderr, redrawn at most 5 times a second, once the run is older than 2 s and
 // only when stderr is a terminal: rule, sweep / budget, residual, states per second, elapsed.
@@ -105,6 +147,20 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", o->quiet, "no progress line on stderr");
+  cmd->add_option("--threads", o->threads,
+                  "worker threads of value iteration (0: all cores); same result for any")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option(
+         "--sweep-order", o->order,
+         "value iteration's sweeps: levels (outwards from the terminal states, threaded), states "
+         "(Gauss-Seidel in state order), auto (states up to 100 states: the built-ins stay as they were)")
+      ->check(CLI::IsMember({"auto", "levels", "states"}))
+      ->capture_default_str();
+  cmd->add_option(
+      "--max-memory", o->max_memory,
+      "refuse, before solving, a game whose analysis needs more (12G, 512M; default: the machine's "
+      "memory)");
   cmd->add_flag("--exact", o->exact, "JSON numbers as exact \"n/d\" strings, each with a _decimal copy");
   cmd->add_option("--format", o->format, "text or json")
       ->check(CLI::IsMember({"text", "json"}))
@@ -119,6 +175,24 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
     NashValueIterationOptions vo;
     vo.selection = rule;
     vo.max_iterations = o->max_iterations;
+    vo.threads = o->threads;
+    vo.order = o->order == "levels"   ? NashValueIterationOptions::Order::kLevels
+               : o->order == "states" ? NashValueIterationOptions::Order::kStates
+                                      : NashValueIterationOptions::Order::kAuto;
+    vo.keep_q = false;  // the output's tables come from the exact values
+    {
+      // Value iteration, then the exact certificate (values and the policy in rationals, the
+      // evaluation's chain): estimated before anything is allocated.
+      const std::size_t limit = o->max_memory.empty() ? physical_memory() : parse_bytes(o->max_memory);
+      const std::size_t need = g.memory_bytes() + nash_value_iteration_memory(g, vo) + certificate_memory(g);
+      if (need > limit)
+        throw InputError(
+            {"--max-memory", 0, 0, o->max_memory.empty() ? "(the machine's memory)" : o->max_memory},
+            "analyzing " + o->scenario.scenario + " needs about " + gib(need) + " (" +
+                std::to_string(g.num_states()) + " states: game " + gib(g.memory_bytes()) +
+                ", value iteration " + gib(nash_value_iteration_memory(g, vo)) + ", exact certificate " +
+                gib(certificate_memory(g)) + "), more than " + gib(limit));
+    }
     vo.on_sweep = [&progress](const NashValueIterationProgress& p) { return progress(p); };
     progress.start_rule(rule.name());
     NashValueIterationResult vi = nash_value_iteration(g, vo);
@@ -129,7 +203,19 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
     a.vi = &vi;
     a.cert = &cert;
     a.selection = rule.name();
-    a.nc = nash_conv(g, to_double(g, cert.policy));
+    if (g.num_states() > kDefaultSearchStates && cert.status == Certificate::Status::kExact) {
+      // Proven exactly: no deviation gains anything (one-shot deviation principle), so the
+      // NashConv is 0 without the three evaluations in doubles a big game would cost.
+      for (int p = 0; p < g.num_players(); ++p) {
+        const double v =
+            nearest_double(cert.values[static_cast<std::size_t>(g.start_state()) * g.num_players() + p]);
+        a.nc.profile_value.push_back(v);
+        a.nc.best_response_value.push_back(v);
+        a.nc.gain.push_back(0);
+      }
+    } else {
+      a.nc = nash_conv(g, to_double(g, cert.policy));
+    }
     if (o->all_states) {
       for (StateId s = 0; s < g.num_states(); ++s)
         if (!g.is_terminal(s)) a.states.push_back(s);

@@ -6,6 +6,7 @@
 
 #include "nashgrid/analysis/algebraic_values.h"
 #include "nashgrid/analysis/exact_linear.h"
+#include "nashgrid/analysis/parallel.h"
 #include "nashgrid/analysis/policy_evaluation.h"
 #include "nashgrid/core/error.h"
 
@@ -26,27 +27,135 @@ std::vector<Rational> deviation_gains(const StochasticGame& game, const ExactPol
   return by_action;
 }
 
-Certificate certify_exact(const StochasticGame& game, const ExactPolicy& policy) {
+namespace {
+
+// The worst one-shot gain found in a run of states: the first (state, player, action) in
+// order attaining the maximum, as one loop over all states would find it.
+struct WorstGain {
+  bool any = false;
+  Rational gain;
+  StateId state = -1;
+  int player = -1, action = -1;
+  void offer(const Rational& g, StateId s, int p, int a) {
+    if (!any || g > gain) {
+      any = true;
+      gain = g;
+      state = s;
+      player = p;
+      action = a;
+    }
+  }
+};
+
+// Every player's one-shot deviation gains in s, exactly as deviation_gains computes them,
+// but with the exact Q of a joint action formed only for the players whose deviations weigh
+// it (for a pure profile 7 of 16 joint actions in an open room), once for all players, in
+// rationals that keep their storage from state to state.
+struct GainWorkspace {
+  std::vector<std::vector<Rational>> by_action;
+  std::vector<Rational> weight, q;
+  std::vector<int> local, num_actions;
+  std::vector<char> needed;
+  Rational term;
+
+  void state_gains(const StochasticGame& game, const ExactPolicy& policy, const std::vector<Rational>& values,
+                   StateId s) {
+    const int n = game.num_players();
+    by_action.resize(n);
+    weight.resize(n);
+    q.resize(n);
+    local.resize(n);
+    num_actions.resize(n);
+    needed.resize(n);
+    for (int p = 0; p < n; ++p) {
+      num_actions[p] = game.num_actions(s, p);
+      by_action[p].resize(num_actions[p]);
+      for (auto& x : by_action[p]) x = 0;
+    }
+    const Rational& beta = game.discount_exact();
+    const int J = game.num_joint_actions(s);
+    for (int j = 0; j < J; ++j) {
+      for (int p = n, rest = j; p-- > 0;) {
+        local[p] = rest % num_actions[p];
+        rest /= num_actions[p];
+      }
+      // Player p's deviation weighs j by the others' probabilities of their parts of j.
+      int zero_players = 0, zero_at = -1;
+      for (int p = 0; p < n; ++p)
+        if (sgn(policy.strategy(s, p)[local[p]]) == 0) ++zero_players, zero_at = p;
+      if (zero_players > 1) continue;
+      bool any = false;
+      for (int p = 0; p < n; ++p) {
+        needed[p] = zero_players == 0 || zero_at == p;
+        if (!needed[p]) continue;
+        weight[p] = 1;
+        for (int o = 0; o < n; ++o)
+          if (o != p) weight[p] *= policy.strategy(s, o)[local[o]];
+        any = true;
+      }
+      if (!any) continue;
+      for (int p = 0; p < n; ++p)
+        if (needed[p]) q[p] = 0;
+      for (const Transition& t : game.transitions(s, j)) {
+        const OutcomeKind& k = game.outcome_kind(t.kind);
+        for (int p = 0; p < n; ++p) {
+          if (!needed[p]) continue;
+          term = beta * values[static_cast<std::size_t>(t.next) * n + p];
+          term += k.reward_exact[p];
+          term *= k.prob_exact;
+          q[p] += term;
+        }
+      }
+      for (int p = 0; p < n; ++p)
+        if (needed[p]) {
+          term = weight[p] * q[p];
+          by_action[p][local[p]] += term;
+        }
+    }
+    for (int p = 0; p < n; ++p)
+      for (auto& x : by_action[p]) x -= values[static_cast<std::size_t>(s) * n + p];
+  }
+};
+
+}  // namespace
+
+Certificate certify_exact(const StochasticGame& game, const ExactPolicy& policy, int threads) {
   Certificate c(game);
   c.policy = policy;
   c.values = evaluate_policy_exact(game, policy);
   c.state_ok.assign(game.num_states(), 1);
-  bool first = true;
-  for (StateId s = 0; s < game.num_states(); ++s) {
-    if (game.is_terminal(s)) continue;
-    for (int p = 0; p < game.num_players(); ++p) {
-      auto gains = deviation_gains(game, policy, c.values, s, p);
-      for (int a = 0; a < static_cast<int>(gains.size()); ++a) {
-        if (sgn(gains[a]) > 0) c.state_ok[s] = 0;
-        if (first || gains[a] > c.max_gain) {
-          first = false;
-          c.max_gain = gains[a];
-          c.worst_state = s;
-          c.worst_player = p;
-          c.worst_action = a;
+  const std::size_t S = static_cast<std::size_t>(game.num_states());
+  constexpr std::size_t kChunk = 2048;
+  const std::size_t chunks = (S + kChunk - 1) / kChunk;
+  std::vector<WorstGain> worst(chunks);
+  ThreadPool pool(S >= 4 * kChunk ? (threads > 0 ? threads : default_thread_count()) : 1);
+  std::vector<GainWorkspace> ws(pool.size());
+  // One chunk of states per task, so the task index names the chunk whoever runs it.
+  pool.run(chunks, 1, [&](std::size_t lo, std::size_t hi, int w) {
+    for (std::size_t chunk = lo; chunk < hi; ++chunk) {
+      WorstGain& best = worst[chunk];
+      for (std::size_t i = chunk * kChunk; i < std::min(S, (chunk + 1) * kChunk); ++i) {
+        const auto s = static_cast<StateId>(i);
+        if (game.is_terminal(s)) continue;
+        ws[w].state_gains(game, policy, c.values, s);
+        for (int p = 0; p < game.num_players(); ++p) {
+          const auto& gains = ws[w].by_action[p];
+          for (int a = 0; a < static_cast<int>(gains.size()); ++a) {
+            if (sgn(gains[a]) > 0) c.state_ok[s] = 0;
+            best.offer(gains[a], s, p, a);
+          }
         }
       }
     }
+  });
+  WorstGain all;
+  for (const auto& wg : worst)
+    if (wg.any) all.offer(wg.gain, wg.state, wg.player, wg.action);
+  if (all.any) {
+    c.max_gain = all.gain;
+    c.worst_state = all.state;
+    c.worst_player = all.player;
+    c.worst_action = all.action;
   }
   c.epsilon = sgn(c.max_gain) > 0 ? Rational(c.max_gain / (1 - game.discount_exact())) : Rational(0);
   c.status = sgn(c.max_gain) <= 0 ? Certificate::Status::kExact : Certificate::Status::kViolated;
@@ -127,11 +236,12 @@ double payoff_scale(const StochasticGame& game) {
 
 }  // namespace
 
-Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, double tolerance) {
+Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, double tolerance,
+                    int threads) {
   ExactPolicy exact = rationalize(game, policy, tolerance);
   Certificate best(game);
   try {
-    best = certify_exact(game, exact);
+    best = certify_exact(game, exact, threads);
   } catch (const ModelError& e) {
     // Too large to evaluate exactly: report the double evaluation, marked unchecked.
     best.policy = exact;
@@ -157,7 +267,7 @@ Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, 
         for (std::size_t k = 0; k < a.size(); ++k) moved = std::max(moved, std::abs(a[k].get_d() - b[k]));
       }
       if (moved > 1e-6) break;
-      Certificate c = certify_exact(game, exact);
+      Certificate c = certify_exact(game, exact, threads);
       if (c.status == Certificate::Status::kExact) return c;
       values = c.values;
       if (c.max_gain < best.max_gain) best = std::move(c);
@@ -180,7 +290,7 @@ Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, 
       for (const auto& f : forms) values[static_cast<std::size_t>(f.state) * 2 + f.player] = f.exact;
       ExactPolicy candidate = best.policy;
       refine(game, candidate, values);
-      Certificate c = certify_exact(game, candidate);
+      Certificate c = certify_exact(game, candidate, threads);
       if (c.status == Certificate::Status::kExact) return c;
     }
   }

@@ -53,15 +53,17 @@ std::string decimal_upper_bound(const Rational& x);
 // evaluation's Markov chain), estimated without allocating; calibrated on the open rooms.
 std::size_t certificate_memory(const StochasticGame& game);
 
-// Checks an exact profile as it is.
-Certificate certify_exact(const StochasticGame& game, const ExactPolicy& policy);
+// Checks an exact profile as it is; the one-shot deviation checks of the states are shared
+// by `threads` threads (0: all cores) on big games, with the same result for any number.
+Certificate certify_exact(const StochasticGame& game, const ExactPolicy& policy, int threads = 1);
 
 // Certifies a profile computed in doubles: rounds it to small rationals, then, keeping each
 // state's supports, re-solves the indifference conditions exactly against the exact values
 // (two players; a few rounds) until the exact check passes. If no exact fixed point turns up,
 // the best rational profile is reported as an epsilon-equilibrium when its epsilon is within
 // `tolerance` times the game's payoff scale, else as violated.
-Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, double tolerance = 1e-9);
+Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, double tolerance = 1e-9,
+                    int threads = 1);
 
 // Exact one-shot deviation gains of every legal action of `player` in s (index into
 // legal_actions(s, player)) against the others' strategies, relative to values[s].

@@ -108,7 +108,7 @@ std::vector<FoundEquilibrium> find_equilibria(const StochasticGame& game,
                                  Rational(0));
         certified->state_ok.assign(game.num_states(), 0);
       } else {
-        certified.emplace(certify(game, r->policy));
+        certified.emplace(certify(game, r->policy, 1e-9, base.threads));
       }
       c = &*certified;
     }

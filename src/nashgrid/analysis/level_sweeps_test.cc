@@ -175,3 +175,49 @@ TEST(LevelSweeps, SameBitsForEveryThreadCount) {
 
 }  // namespace
 }  // namespace nashgrid
+
+namespace nashgrid {
+namespace {
+
+TEST(Certificate, ThreadedExactCheckAgreesWithDeviationGainsStateByState) {
+  // certify_exact's shared-out check against deviation_gains on every state, and against
+  // itself on 1 and 3 threads (20,594 states: several chunks).
+  auto g = room(12);
+  NashValueIterationOptions o;
+  o.selection = SelectionRule::parse("welfare");
+  o.order = Order::kLevels;
+  auto r = nash_value_iteration(g, o);
+  ASSERT_TRUE(r.converged);
+  ExactPolicy pi = rationalize(g, r.policy);
+  // A deliberately wrong profile somewhere, so that some gains are positive.
+  for (StateId s = 0; s < g.num_states(); s += 97) {
+    if (g.is_terminal(s)) continue;
+    auto st = pi.strategy(s, 0);
+    for (auto& x : st) x = Rational(1, static_cast<long>(st.size()));
+  }
+  Certificate one = certify_exact(g, pi, 1), three = certify_exact(g, pi, 3);
+  EXPECT_EQ(one.max_gain, three.max_gain);
+  EXPECT_EQ(one.worst_state, three.worst_state);
+  EXPECT_EQ(one.worst_player, three.worst_player);
+  EXPECT_EQ(one.worst_action, three.worst_action);
+  EXPECT_EQ(one.state_ok, three.state_ok);
+  EXPECT_EQ(one.status, Certificate::Status::kViolated);
+  Rational best;
+  bool first = true;
+  StateId where = -1;
+  for (StateId s = 0; s < g.num_states(); ++s) {
+    if (g.is_terminal(s)) continue;
+    bool ok = true;
+    for (int p = 0; p < 2; ++p)
+      for (const auto& x : deviation_gains(g, pi, one.values, s, p)) {
+        if (sgn(x) > 0) ok = false;
+        if (first || x > best) first = false, best = x, where = s;
+      }
+    EXPECT_EQ(one.state_ok[s] != 0, ok) << g.state_label(s);
+  }
+  EXPECT_EQ(best, one.max_gain);
+  EXPECT_EQ(where, one.worst_state);
+}
+
+}  // namespace
+}  // namespace nashgrid

@@ -196,7 +196,7 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
     vo.on_sweep = [&progress](const NashValueIterationProgress& p) { return progress(p); };
     progress.start_rule(rule.name());
     NashValueIterationResult vi = nash_value_iteration(g, vo);
-    Certificate cert = certify(g, vi.policy);
+    Certificate cert = certify(g, vi.policy, 1e-9, o->threads);
     AnalysisReport a;
     a.scenario = o->scenario.scenario;
     a.game = &g;

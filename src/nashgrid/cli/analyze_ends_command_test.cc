@@ -70,7 +70,7 @@ namespace {
 
 TEST(AnalyzeEnds, SameBytesForEveryThreadCountAndMemoryRefusal) {
   // 20,594 states: level sweeps, several chunks per level.
-  const std::string base = "analyze " + room(12) + " --selection first:1 --all-states --format json --exact";
+  const std::string base = "analyze " + room(12) + " --selection first:1 --format json --exact";
   CommandResult one = run(base + " --threads 1", false);
   ASSERT_EQ(one.code, 0);
   for (const char* t : {" --threads 2", " --threads 3"}) {

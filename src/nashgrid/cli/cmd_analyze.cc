@@ -5,8 +5,8 @@
 // report/analysis_output.
 //
 // Every run ends: each selection rule stops at a fixed point, at an oscillation of its
-// selected stage equilibria, or at its sweep budget (exit code 3 when some rule did not reach
-// a fixed point; the output is still written). The multi-rule search (--search) runs by
+// selected stage equilibria, or at its sweep budget (exit code 3 when the analyzed rule did
+// not reach a fixed point; the output is still written). The multi-rule search (--search) runs by
 // default only on small games; --selection RULE alone analyzes that rule only.
 #include <unistd.h>
 
@@ -252,17 +252,12 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
     if (o->compare)
       a.comparisons = compare_with_paper(o->scenario.scenario, parse_overrides(o->scenario.sets), g, cert);
     emit(o->format == "json" ? analysis_json(a, o->exact) : analysis_text(a), o->output);
-    // Some rule found no fixed point: the output says which and how; the exit code says so too.
-    std::vector<std::string> failed;
-    if (!vi.converged) failed.push_back("rule " + rule.name() + ": " + vi.describe(g));
-    for (const auto& f : a.found)
-      if (!f.converged && f.rules.front() != rule.name())
-        failed.push_back("rule " + f.rules.front() + ": " + f.outcome_text);
-    if (!failed.empty()) {
-      for (const auto& line : failed) std::cerr << "nashgrid: analyze: " << line << "\n";
-      std::cerr << "nashgrid: analyze: " << failed.size() << " selection rule"
-                << (failed.size() == 1 ? "" : "s")
-                << " reached no fixed point (exit code 3); --max-iterations raises the budget\n";
+    // The analyzed rule found no fixed point: the output says how; the exit code says so too.
+    // (Searched rules without one are listed in the output, each with how it ended.)
+    if (!vi.converged) {
+      std::cerr << "nashgrid: analyze: rule " << rule.name() << ": " << vi.describe(g) << "\n"
+                << "nashgrid: analyze: the selection rule reached no fixed point (exit code 3); "
+                   "--max-iterations raises the budget, --selection picks another rule\n";
       std::cout.flush();
       std::exit(3);
     }

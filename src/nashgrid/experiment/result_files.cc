@@ -1,8 +1,10 @@
 #include "nashgrid/experiment/result_files.h"
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstring>
 #include <nlohmann/json.hpp>
 
 #include "nashgrid/core/atomic_file.h"
@@ -67,12 +69,29 @@ std::string episodes_csv(const TrainingResult& r) {
   for (std::size_t p = 1; p <= n; ++p) out += fmt::format(",return_{}", p);
   for (std::size_t p = 1; p <= n; ++p) out += fmt::format(",discounted_return_{}", p);
   out += '\n';
+  // Millions of rows: each formatted in place into a line buffer with a compiled format (the
+  // same text as number_text per value: fmt's shortest round-trip form), then appended.
+  // Building it with a temporary string per field took longer than the training itself.
+  std::vector<char> line(64 + 2 * n * 32);  // an int64 is <= 20 characters, a double <= 24
+  // An upper bound on the size, so the text is never moved while it grows (the pages beyond
+  // what is written are never touched).
+  out.reserve(out.size() + r.episodes.size() * line.size());
   for (std::size_t i = 0; i < r.episodes.size(); ++i) {
     const auto& e = r.episodes[i];
-    out += fmt::format("{},{},{}", e.episode, e.length, e.truncated ? 1 : 0);
-    for (double v : r.returns(i, n)) out += "," + number_text(v);
-    for (double v : r.discounted_returns(i, n)) out += "," + number_text(v);
-    out += '\n';
+    char* p = fmt::format_to(line.data(), FMT_COMPILE("{},{},{}"), e.episode, e.length, e.truncated ? 1 : 0);
+    const auto put = [&p](double v) {
+      *p++ = ',';
+      if (std::isnan(v)) {
+        std::memcpy(p, "nan", 3);
+        p += 3;
+      } else {
+        p = fmt::format_to(p, FMT_COMPILE("{}"), v);
+      }
+    };
+    for (double v : r.returns(i, n)) put(v);
+    for (double v : r.discounted_returns(i, n)) put(v);
+    *p++ = '\n';
+    out.append(line.data(), static_cast<std::size_t>(p - line.data()));
   }
   return out;
 }

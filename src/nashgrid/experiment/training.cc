@@ -244,11 +244,13 @@ TrainingResult TrainingRun::finish() {
   r.config = config_;
   r.algorithm = algorithm_name(config_.learner.algorithm);
   r.steps = total_steps_;
-  r.episodes = episodes_;
-  r.episode_returns = episode_returns_;
-  r.episode_discounted_returns = episode_discounted_;
-  r.checkpoints = checkpoints_;
   r.final_metrics = measure();
+  // The records move into the result (millions of episodes: a copy would double the run's
+  // memory at the end); the run is over after finish().
+  r.episodes = std::move(episodes_);
+  r.episode_returns = std::move(episode_returns_);
+  r.episode_discounted_returns = std::move(episode_discounted_);
+  r.checkpoints = std::move(checkpoints_);
   if (r.checkpoints.empty() || r.checkpoints.back().step != total_steps_)
     r.checkpoints.push_back(r.final_metrics);
   const int n = game_->num_players();

@@ -141,7 +141,7 @@ class TrainingRun {
   // Restores a checkpoint() of a run with the same game and config; throws InputError
   // naming `source` otherwise.
   void restore(const std::string& text, const std::string& source);
-  // Final metrics and NashConv; call once done().
+  // Final metrics and NashConv; call once done(). Moves the records out: the run is over.
   TrainingResult finish();
 
   const Learner& learner() const { return *learner_; }

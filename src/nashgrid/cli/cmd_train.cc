@@ -58,6 +58,10 @@ void run_train(const TrainArgs& a) {
     });
   // Temporaries that a killed run left beside its files (a checkpoint is megabytes).
   if (!out.empty() && std::filesystem::is_directory(out)) remove_stale_temporaries(out);
+  // From here on a signal stops the run cleanly (the loop below looks at it before the first
+  // step). Installed before the restore: reading a checkpoint of a long run takes seconds, and
+  // a SIGINT sent meanwhile to a background run (where the shell ignores it) was lost.
+  install_interrupt_handlers();
   if (!a.resume.empty()) {
     std::filesystem::path ck = std::filesystem::path(a.resume) / kCheckpointFile;
     if (!std::filesystem::exists(ck))
@@ -69,7 +73,6 @@ void run_train(const TrainArgs& a) {
   ProgressBar bar("train " + a.learning.algo, total, !a.learning.quiet && ProgressBar::stderr_is_terminal());
   if (config.steps > 0) bar.add(run.steps_done());
   const std::int64_t chunk = every > 0 ? every : (1 << 14);
-  install_interrupt_handlers();
   while (!run.done()) {
     if (const int sig = interrupt_signal()) {
       bar.finish();

@@ -75,13 +75,22 @@ TEST(ScenarioCommands, ValidateAcceptsGoodFilesAndNamesBadOnes) {
       {"bad-sum.yaml", ":15:7: field 'overrides[0].outcomes': the outcome probabilities sum to 2/3, not 1"},
       {"unreachable-goal.yaml", ":8:12: field 'robots[0].goals': goal f cannot be reached"},
       {"bad-expression.yaml", ":11:40: field 'barriers[0].fail': expression ends"},
+      // Three robots (issue 11): an override naming two cells, probabilities not summing to 1.
+      {"three-robots-two-positions.yaml",
+       ":12:16: field 'overrides[0].positions': expected a list of 3 cells, one per robot"},
+      {"three-robots-bad-sum.yaml",
+       ":15:7: field 'overrides[0].outcomes': the outcome probabilities sum to 5/6, not 1"},
+      {"three-robots-bad-contest.yaml",
+       ":14:60: field 'contests[0].none': the winning probabilities and 'none' sum to 4/3, not 1"},
   };
   for (const auto& [file, message] : bad) {
-    r = run(std::string("validate tests/data/scenarios/") + file);
-    EXPECT_EQ(r.code, 2) << file;
-    EXPECT_TRUE(contains(r.err, std::string("tests/data/scenarios/") + file + message)) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
+    for (const char* command : {"validate", "analyze"}) {
+      r = run(std::string(command) + " tests/data/scenarios/" + file);
+      EXPECT_EQ(r.code, 2) << command << " " << file;
+      EXPECT_TRUE(contains(r.err, std::string("tests/data/scenarios/") + file + message)) << r.err;
+      EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+      EXPECT_TRUE(r.out.empty()) << r.out;
+    }
   }
   r = run("validate paper-2 --set p=2/3");
   EXPECT_EQ(r.code, 2);

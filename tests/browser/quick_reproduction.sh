@@ -23,6 +23,16 @@ for name, algos in n["compare"].items():
     for a in algos:
         if not 0 <= a["converged_share"] <= 1 or a["nash_conv_ci95_bootstrap"][0] < 0:
             problems.append(f"{name} {a['algorithm']}: share or NashConv interval out of range")
+# More robots (issue 11): the three-robot built-ins certified, and Nash-Q learned to NashConv ~0.
+for name in ("drones-3", "passage-3"):
+    e = n["more_robots"][name].get(name, {})
+    if not e.get("certified"):
+        problems.append(f"{name}: no certified exact analysis in the report")
+    for a in e.get("learning", []):
+        if a["algorithm"] == "nashq" and not a["nash_conv_max"] <= 1e-6:
+            problems.append(f"{name}: Nash-Q's learned NashConv is {a['nash_conv_max']}, not ~0")
+    if not any(a["algorithm"] == "nashq" for a in e.get("learning", [])):
+        problems.append(f"{name}: no Nash-Q learning in the report")
 if problems:
     print("numbers.json check FAILED:\n  - " + "\n  - ".join(problems))
     sys.exit(1)

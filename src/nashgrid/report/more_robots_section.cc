@@ -148,7 +148,9 @@ void learn(ReproductionContext& ctx, const StochasticGame& g, const std::string&
   cc.seed = Rng::derive_seed(ctx.options.seed, 311 + t.rows.size());
   cc.jobs = ctx.options.jobs;
   cc.show_progress = ctx.options.progress;
-  cc.base.steps = quick ? 5000 : 100000;
+  // The quick run learns with Nash-Q alone, long enough to reach NashConv ~0 on both
+  // three-robot built-ins (5000 steps left NashConv at 98 and 38 there; 50000 take ~0.5 s).
+  cc.base.steps = quick ? 50000 : 100000;
   cc.base.metrics_every = cc.base.steps / 10;
   cc.base.exploit_prob = 0.5;
   cc.base.max_episode_steps = 10000;
@@ -203,7 +205,8 @@ void write_more_robots_section(ReproductionContext& ctx) {
       "paper's contests for any two robots, and a three-way contest in which the centre robot wins with "
       "q and otherwise the lateral ones contest with p) are solved exactly below and set beside their "
       "two-robot originals; every sentence about what the third robot changes is computed from the two "
-      "analyses. room-4 (four robots crossing a 4x4 room with two pillars until all arrive) is learned.");
+      "analyses. room-4 (four robots crossing a 4x4 room with two pillars until all arrive) is solved "
+      "exactly and learned in the full report.");
   json numbers = json::object();
   HtmlTable exact;
   exact.id = "more-robots-exact";
@@ -264,24 +267,39 @@ void write_more_robots_section(ReproductionContext& ctx) {
     }
     numbers[more] = entry;
   }
-  ctx.html.table(exact);
-  for (const auto& f : findings) ctx.html.paragraph(f);
 
-  // room-4: learned only; its exact analysis (28,016 states, up to 625 joint actions each,
-  // about a minute) is not part of the report's bounded run, and the quick run leaves out its
-  // learning too (NashConv over the whole game alone takes about half a minute).
+  // room-4: its exact analysis (28,016 states, up to 625 joint actions each, about 50 s) and
+  // its learning run in the full report only (NashConv over the whole game alone takes about
+  // half a minute); the quick run states its size.
   {
     StochasticGame g = compile(load_scenario("room-4"));
     json entry;
     entry["states"] = g.num_states();
     entry["joint_actions"] = g.total_joint_actions();
-    std::string text = fmt::format(
-        "room-4 has {} states and {} joint actions; its exact analysis is not part "
-        "of this bounded run. ",
-        g.num_states(), g.total_joint_actions());
+    std::string text =
+        fmt::format("room-4 has {} states and {} joint actions. ", g.num_states(), g.total_joint_actions());
     if (ctx.options.quick) {
-      text += "Its learning runs in the full report (without --quick).";
+      text += "Its exact analysis and its learning run in the full report (without --quick).";
     } else {
+      try {
+        auto r4 = solve("room-4", ctx.log);
+        PathFacts f = path_facts(*r4);
+        std::string values;
+        for (int p = 0; p < r4->game.num_players(); ++p)
+          values += (p ? ", " : "") + exact_text(start_value(*r4, p));
+        exact.rows.push_back({HtmlCell::row_header("room-4"),
+                              {std::to_string(r4->game.num_players())},
+                              {std::to_string(r4->game.num_states())},
+                              {values},
+                              {start_play(*r4)},
+                              {f.text},
+                              {r4->certificate.summary(r4->game), r4->certificate.certified()}});
+        entry["exact"] = solved_json(*r4, f);
+        text += "It is solved exactly above. ";
+      } catch (const Error& e) {
+        text += "Its exact analysis did not end here (" + std::string(e.what()) + "). ";
+        entry["exact_error"] = e.what();
+      }
       TrainingConfig c;
       c.learner.algorithm = Algorithm::kIndependentQ;
       c.steps = 400000;
@@ -308,6 +326,8 @@ void write_more_robots_section(ReproductionContext& ctx) {
           c.steps, nc);
     }
     numbers["room-4"] = entry;
+    ctx.html.table(exact);
+    for (const auto& f : findings) ctx.html.paragraph(f);
     ctx.html.paragraph(text);
   }
   learned.caption = ctx.options.quick ? "Learning with three robots (quick run: Nash-Q, 1 seed)"

@@ -14,6 +14,13 @@ namespace {
 
 constexpr double kInf = 1e300;  // CLP treats |bound| >= 1e30 as infinite
 
+// Never solved nor loaded: only copied from.
+const ClpSimplex& pristine_clp_model() {
+  thread_local const ClpSimplex model;
+  return model;
+}
+thread_local bool new_clp_models = false;  // detail::use_new_clp_models
+
 // min c^T z subject to row_lo <= M z <= row_hi, col_lo <= z <= col_hi; M dense row-major.
 struct Lp {
   int vars = 0;
@@ -59,7 +66,15 @@ struct Lp {
     }
     std::optional<std::vector<double>> feasible;
     for (int attempt = 0; attempt < 8; ++attempt) {
-      ClpSimplex model;
+      // A copy of an untouched model: the same start as a new ClpSimplex (a randomized test
+      // checks the solutions bit for bit), without building CLP's message tables again for
+      // every program (with the allocations, a quarter of a CE-Q step).
+      std::optional<ClpSimplex> made;
+      if (new_clp_models)
+        made.emplace();
+      else
+        made.emplace(pristine_clp_model());
+      ClpSimplex& model = *made;
       model.setLogLevel(0);
       // Tighter than CLP's default 1e-7, so that the clipped and renormalized solution still
       // passes the regret check at 1e-7 of the payoff range (payoffs are scaled to range 1).
@@ -260,6 +275,10 @@ std::vector<double> correlated(const NormalFormGame<double>& g, CeObjective obj,
 }
 
 }  // namespace
+
+namespace detail {
+void use_new_clp_models(bool on) { new_clp_models = on; }
+}  // namespace detail
 
 ZeroSumSolution solve_zero_sum(const NormalFormGame<double>& g) {
   check_finite(g, "solve_zero_sum");

@@ -56,4 +56,12 @@ std::vector<double> expected_payoffs(const NormalFormGame<double>& game,
 double correlated_regret(const NormalFormGame<double>& game, const std::vector<double>& distribution);
 double coarse_correlated_regret(const NormalFormGame<double>& game, const std::vector<double>& distribution);
 
+namespace detail {
+// For the test that checks it: every program is solved on a copy of one untouched ClpSimplex
+// (building a new one costs more than solving these small programs); with `on`, this thread
+// constructs a new ClpSimplex per program instead, as before. The results are the same bit
+// for bit.
+void use_new_clp_models(bool on);
+}  // namespace detail
+
 }  // namespace nashgrid

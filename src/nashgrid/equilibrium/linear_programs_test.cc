@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "nashgrid/core/error.h"
 #include "nashgrid/core/random.h"
@@ -113,6 +114,71 @@ TEST(CorrelatedEquilibrium, RandomSixBySixGamesPassTheirOwnCheck) {
     EXPECT_EQ(z.row.size(), 6u);
     EXPECT_GE(z.value, 0.0);  // payoffs in [0, 1)
   }
+}
+
+// The programs run on copies of one untouched CLP model (faster than a new model each);
+// the solutions must be the very bits a new model gives, tie-breaks included, on games with
+// many optimal correlated equilibria (small integer payoffs), on Q-table-like games whose
+// payoffs differ by a few ulps, and on games of three players, for every objective and for
+// the zero-sum and coalition programs.
+TEST(CorrelatedEquilibrium, CopiedModelSolvesBitForBitAsANewOne) {
+  Rng rng(16);
+  const auto same_bits = [](const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  };
+  int programs = 0;
+  for (int t = 0; t < 150; ++t) {
+    std::vector<int> shape;
+    if (t % 5 == 4)
+      shape = {2 + static_cast<int>(rng.uniform_int(2)), 2 + static_cast<int>(rng.uniform_int(2)), 2};
+    else
+      shape = {2 + static_cast<int>(rng.uniform_int(5)), 2 + static_cast<int>(rng.uniform_int(5))};
+    NormalFormGame<double> g(shape);
+    const int kind = t % 3;
+    for (double& v : g.payoffs()) {
+      if (kind == 0) v = std::floor(rng.uniform01() * 4);                            // many ties
+      if (kind == 1) v = 98.01 + static_cast<double>(rng.uniform_int(5)) * 0x1p-46;  // ulps apart
+      if (kind == 2) v = rng.uniform01() * 100 - 1;
+    }
+    for (bool coarse : {false, true})
+      for (auto obj : {CeObjective::kUtilitarian, CeObjective::kEgalitarian, CeObjective::kRepublican,
+                       CeObjective::kLibertarian}) {
+        const int player = static_cast<int>(rng.uniform_int(shape.size()));
+        const auto solve = [&] {
+          return coarse ? coarse_correlated_equilibrium(g, obj, player)
+                        : correlated_equilibrium(g, obj, player);
+        };
+        detail::use_new_clp_models(true);
+        const auto fresh = solve();
+        detail::use_new_clp_models(false);
+        const auto copied = solve();
+        EXPECT_TRUE(same_bits(fresh, copied)) << "game " << t << " objective " << static_cast<int>(obj);
+        ++programs;
+      }
+    if (shape.size() == 2) {
+      // Both programs' results as one vector, or empty when the solver refused (the same
+      // refusal is expected from both models).
+      const auto zero_sum = [&] {
+        std::vector<double> out;
+        try {
+          const auto z = solve_zero_sum(g);
+          const auto c = coalition_maximin(g, 1);
+          out = z.row;
+          out.insert(out.end(), z.col.begin(), z.col.end());
+          out.insert(out.end(), c.strategy.begin(), c.strategy.end());
+          out.push_back(z.value);
+          out.push_back(c.value);
+        } catch (const SolverError&) {
+        }
+        return out;
+      };
+      detail::use_new_clp_models(true);
+      const auto fresh = zero_sum();
+      detail::use_new_clp_models(false);
+      EXPECT_TRUE(same_bits(fresh, zero_sum())) << "zero-sum, game " << t;
+    }
+  }
+  EXPECT_EQ(programs, 150 * 8);
 }
 
 }  // namespace

@@ -1,8 +1,15 @@
 // The nashgrid command end to end, as a user runs it (one process per iteration, wall time):
 // start-up on small inputs, `solve` on one game and on a folder of 1,000 games against
 // lrsnash on each of the same games, and the training runs of issue 16's table. The in-process
-// kernels these compare with are in equilibrium_bench and learning_bench.
+// kernels these compare with are in equilibrium_bench and learning_bench; for the training
+// runs, the same steps played in this process (no metrics, no result files) sit beside the
+// command here, so the ratio of the two comes from one run of this program.
+// Each command row also reports `child_cpu_ms`, the CPU time (user + system) of the nashgrid
+// process per iteration (getrusage of the children), which a loaded machine inflates less
+// than wall time. NASHGRID_BENCH_BINARY=PATH runs another nashgrid binary (a previous build)
+// in place of this build's, for before / after figures from one run.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +18,10 @@
 #include "nashgrid/core/random.h"
 #include "nashgrid/equilibrium/bimatrix.h"
 #include "nashgrid/equilibrium/lrsnash_io.h"
+#include "nashgrid/experiment/batch.h"
+#include "nashgrid/experiment/training.h"
+#include "nashgrid/game/compile.h"
+#include "nashgrid/scenario/loader.h"
 
 namespace nashgrid {
 namespace {
@@ -68,10 +79,24 @@ fs::path game_folder(int n, int count) {
   return dir;
 }
 
+double children_cpu_seconds() {
+  rusage u{};
+  ::getrusage(RUSAGE_CHILDREN, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+std::string binary() {
+  const char* other = std::getenv("NASHGRID_BENCH_BINARY");
+  return other != nullptr && *other != '\0' ? other : NASHGRID_BINARY;
+}
+
 void run(benchmark::State& st, const std::string& args) {
-  const std::string cmd = std::string("exec ") + NASHGRID_BINARY + " " + args + " > /dev/null 2>&1";
+  const std::string cmd = "exec " + binary() + " " + args + " > /dev/null 2>&1";
+  const double cpu0 = children_cpu_seconds();
   for (auto _ : st)
     if (std::system(cmd.c_str()) != 0) st.SkipWithError(("failed: " + cmd).c_str());
+  st.counters["child_cpu_ms"] = 1e3 * (children_cpu_seconds() - cpu0) / static_cast<double>(st.iterations());
 }
 
 void BM_SolveStartUp2x2(benchmark::State& st) {
@@ -113,6 +138,32 @@ void BM_TrainCeqUPaper1(benchmark::State& st) {
       benchmark::Counter(2e5 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The steps of the two training commands above, in this process: the same scenario,
+// algorithm, number of steps, exploration and learning rate, from scratch, one thread, but
+// without the exact reference, the metrics every steps/200 steps, the final NashConv and the
+// result files.
+void in_process_steps(benchmark::State& st, Algorithm algo, std::int64_t steps) {
+  static const StochasticGame g = compile(load_scenario("paper-1"));
+  TrainingConfig c;
+  c.learner.algorithm = algo;
+  c.learner.alpha = LearningRate::parse("visits");
+  c.steps = steps;
+  c.exploit_prob = 0.5;
+  c.seed = run_seed(0, 0);  // the command's, at its default --seed 0
+  c.metrics_every = std::int64_t{1} << 62;
+  c.keep_tables = false;
+  for (auto _ : st) {
+    TrainingRun r(g, c, nullptr);
+    benchmark::DoNotOptimize(r.advance(steps));
+  }
+  st.counters["steps_per_s"] = benchmark::Counter(
+      static_cast<double>(steps) * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+}
+void BM_TrainNashQPaper1InProcess(benchmark::State& st) { in_process_steps(st, Algorithm::kNashQ, 2000000); }
+void BM_TrainCeqUPaper1InProcess(benchmark::State& st) {
+  in_process_steps(st, Algorithm::kCeqUtilitarian, 200000);
+}
+
 BENCHMARK(BM_Version)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SolveStartUp2x2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Solve6x6All)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -121,7 +172,9 @@ BENCHMARK(BM_ValidateFile)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SolveFolder1000Games6x6)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_LrsnashPerGame1000Games6x6)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_TrainNashQPaper1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-BENCHMARK(BM_TrainCeqUPaper1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_TrainNashQPaper1InProcess)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_TrainCeqUPaper1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_TrainCeqUPaper1InProcess)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace
 }  // namespace nashgrid

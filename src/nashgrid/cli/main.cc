@@ -1,6 +1,4 @@
 // nashgrid: game-theoretic multi-robot motion on grids (see README.md).
-#include <malloc.h>
-
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -48,14 +46,6 @@ void emit(const std::string& text, const std::string& path) {
 
 int main(int argc, char** argv) {
   using namespace nashgrid;
-  // CLP builds a factorization of ~400 KB (blocks of 80-160 KB) for every linear program and
-  // frees it at the end; with glibc's defaults each such block was mapped and unmapped, or
-  // the heap grown and trimmed, per program: CE-Q learning spent 70% of its time in the
-  // kernel and in sysmalloc (3.5 page faults per step). Blocks up to 4 MiB now come from the
-  // heap, and up to 16 MiB of free heap is kept, so a program reuses the last one's pages.
-  // Only allocation changes: every result is the same.
-  mallopt(M_MMAP_THRESHOLD, 4 << 20);
-  mallopt(M_TRIM_THRESHOLD, 16 << 20);
   CLI::App app{"nashgrid: Nash equilibria and multi-agent learning for robots on grids"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "nashgrid 0.1.0");

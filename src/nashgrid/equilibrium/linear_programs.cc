@@ -1,5 +1,9 @@
 #include "nashgrid/equilibrium/linear_programs.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <ClpSimplex.hpp>
 #include <ClpSolve.hpp>
 #include <algorithm>
@@ -13,6 +17,23 @@ namespace nashgrid {
 namespace {
 
 constexpr double kInf = 1e300;  // CLP treats |bound| >= 1e30 as infinite
+
+// CLP builds a factorization of ~400 KB (blocks of 80-160 KB) for every program and frees it
+// at the end; with glibc's defaults each such block was mapped and unmapped, or the heap grown
+// and trimmed, per program: CE-Q learning spent 70% of its time in the kernel and in sysmalloc
+// (3.5 page faults per step). On the first program, blocks up to 4 MiB are set to come from
+// the heap and up to 16 MiB of free heap to be kept (process-wide; allocation only: no result
+// changes), so a program reuses the last one's pages.
+void keep_clp_blocks_in_heap() {
+#if defined(__GLIBC__)
+  static const bool done = [] {
+    mallopt(M_MMAP_THRESHOLD, 4 << 20);
+    mallopt(M_TRIM_THRESHOLD, 16 << 20);
+    return true;
+  }();
+  (void)done;
+#endif
+}
 
 // Never solved nor loaded: only copied from.
 const ClpSimplex& pristine_clp_model() {
@@ -64,6 +85,7 @@ struct Lp {
       }
       start.push_back(static_cast<CoinBigIndex>(index.size()));
     }
+    keep_clp_blocks_in_heap();
     std::optional<std::vector<double>> feasible;
     for (int attempt = 0; attempt < 8; ++attempt) {
       // A copy of an untouched model: the same start as a new ClpSimplex (a randomized test

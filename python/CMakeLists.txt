@@ -49,4 +49,6 @@ if(NASHGRID_TESTS)
       ENVIRONMENT "NASHGRID_BINARY=$<TARGET_FILE:nashgrid>;NASHGRID_BUILD_TREE=${CMAKE_BINARY_DIR};NASHGRID_SOURCE_DIR=${CMAKE_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1"
       ENVIRONMENT_MODIFICATION "PYTHONPATH=path_list_prepend:${pythonpath}")
   endforeach()
+  # Compares its numbers with the command's quick reproduction, which that test makes.
+  set_tests_properties(python_test_reproduce PROPERTIES DEPENDS reproduce_quick_in_browser)
 endif()

@@ -20,7 +20,7 @@ from ._nashgrid import (
     ResourceLimitError,
     SolverError,
 )
-from ._api import ALGORITHMS, analyze, compile, scenario, scenarios, train
+from ._api import ALGORITHMS, Reproduction, analyze, compile, reproduce, scenario, scenarios, train
 from ._nashgrid import Analysis, Game, Scenario, TrainingResult
 from ._solve import METHODS, CorrelatedEquilibrium, Equilibrium, solve
 
@@ -47,6 +47,8 @@ __all__ = [
     "compile",
     "analyze",
     "train",
+    "reproduce",
+    "Reproduction",
     "parallel_env",
 ]
 

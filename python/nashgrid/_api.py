@@ -150,3 +150,53 @@ def train(
         eq_tol=eq_tol,
     )
     return _nashgrid.train(game, name, options)
+
+
+class Reproduction:
+    """What ``reproduce()`` wrote: ``report`` (report.html), ``out`` (the folder),
+    ``numbers`` (numbers.json, loaded: every computed number beside the published one),
+    ``compared`` / ``differences`` (published numbers compared, and how many differ from
+    ours, each with its reason in the report) and ``seconds``."""
+
+    def __init__(self, out: str, summary: Mapping[str, Any]):
+        import json
+        import pathlib
+
+        self.out = pathlib.Path(out)
+        self.report = pathlib.Path(summary["report"])
+        self.compared = int(summary["compared"])
+        self.differences = int(summary["differences"])
+        self.seconds = float(summary["seconds"])
+        with open(self.out / "numbers.json", encoding="utf-8") as f:
+            self.numbers = json.load(f)
+
+    def __repr__(self) -> str:
+        return (
+            f"Reproduction(report={str(self.report)!r}, compared={self.compared}, "
+            f"differences={self.differences}, seconds={self.seconds:.1f})"
+        )
+
+
+def reproduce(
+    out: Union[str, "os.PathLike[str]"] = "reproduction",
+    *,
+    quick: bool = False,
+    jobs: int = 1,
+    seeds: Optional[int] = None,
+    seed: int = 2026,
+    progress: Optional[bool] = None,
+) -> Reproduction:
+    """Recomputes the paper on the built-in scenarios, as ``nashgrid reproduce`` does (the
+    same options, the same files, the same numbers): out/report.html, out/numbers.json,
+    out/data/*.csv, out/figures. ``quick``: a few seeds and fewer learning steps (about a
+    minute); ``jobs`` worker threads (0: one per core; the results do not depend on it);
+    ``seeds`` runs per setting (None: 3 with quick, else 20); ``progress`` bars on stderr
+    (None: when stderr is a terminal). Ctrl-C stops it (KeyboardInterrupt); report.html is
+    then not written."""
+    import sys
+
+    if progress is None:
+        progress = bool(getattr(sys.stderr, "isatty", lambda: False)())
+    out = os.fspath(out)
+    summary = _nashgrid.reproduce(out, bool(quick), int(jobs), int(seeds or 0), int(seed), bool(progress))
+    return Reproduction(out, summary)

@@ -27,6 +27,7 @@ void bind_solve(py::module_& m);
 void bind_scenario(py::module_& m);
 void bind_analyze(py::module_& m);
 void bind_train(py::module_& m);
+void bind_reproduce(py::module_& m);
 
 // NashConv as a dict: total, and per player gain, profile_value, best_response_value.
 py::dict nash_conv_dict(const NashConv& nc);

@@ -9,4 +9,5 @@ PYBIND11_MODULE(_nashgrid, m) {
   nashgrid::python::bind_scenario(m);
   nashgrid::python::bind_analyze(m);
   nashgrid::python::bind_train(m);
+  nashgrid::python::bind_reproduce(m);
 }

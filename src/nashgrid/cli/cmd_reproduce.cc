@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "nashgrid/cli/command.h"
+#include "nashgrid/core/interrupt.h"
 #include "nashgrid/report/reproduction.h"
 
 namespace nashgrid::cli {
@@ -32,7 +33,15 @@ const bool registered = register_command(5, "reproduce", [](CLI::App& app) {
                          std::to_string(opts->jobs) + " --seed " + std::to_string(opts->seed) +
                          (opts->seeds > 0 ? " --seeds " + std::to_string(opts->seeds) : "");
     std::ostream null_stream(nullptr);
-    auto summary = reproduce_paper(*opts, *quiet ? null_stream : std::cerr);
+    install_interrupt_handlers();  // Ctrl-C: stop at the next section or learning chunk (exit 130)
+    ReproductionSummary summary;
+    try {
+      summary = reproduce_paper(*opts, *quiet ? null_stream : std::cerr);
+    } catch (const Interrupted& e) {
+      throw Interrupted(e.signal(), std::string(e.what()) + "; " + *out +
+                                        "/report.html was not written by this run (the data files of the sections "
+                                        "that finished are in " + *out + "/data)");
+    }
     std::cout << "compared " << summary.compared << " published numbers, " << summary.differences
               << " differ from ours (each marked with its reason)\n"
               << "finished in " << static_cast<int>(summary.seconds + 0.5) << " s\n"

@@ -36,4 +36,16 @@ void install_interrupt_handlers() {
 
 int interrupt_signal() { return static_cast<int>(g_signal); }
 
+void request_interrupt(int signal) { g_signal = signal; }
+
+void clear_interrupt() { g_signal = 0; }
+
+void throw_if_interrupted(const std::string& what) {
+  if (const int sig = interrupt_signal())
+    throw Interrupted(sig, what + " stopped by " +
+                               (sig == SIGINT    ? std::string("SIGINT")
+                                : sig == SIGTERM ? std::string("SIGTERM")
+                                                 : "signal " + std::to_string(sig)));
+}
+
 }  // namespace nashgrid

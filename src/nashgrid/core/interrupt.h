@@ -16,6 +16,15 @@ void install_interrupt_handlers();
 // The signal received since the handlers were installed, or 0.
 int interrupt_signal();
 
+// For hosts that catch signals themselves (the Python module: Python's own SIGINT handler):
+// request_interrupt(sig) makes interrupt_signal() return sig, as if the handler had run, so
+// the long loops that poll it stop cleanly; clear_interrupt() makes it 0 again.
+void request_interrupt(int signal);
+void clear_interrupt();
+
+// Throws Interrupted(sig, "<what> interrupted (SIGINT|SIGTERM)") if a signal was received.
+void throw_if_interrupted(const std::string& what);
+
 // Thrown after a clean stop on a signal.
 class Interrupted : public Error {
  public:

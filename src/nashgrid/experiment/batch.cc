@@ -5,6 +5,8 @@
 #include <mutex>
 #include <thread>
 
+#include "nashgrid/core/interrupt.h"
+
 namespace nashgrid {
 
 std::int64_t planned_steps(const TrainingConfig& c) { return c.steps > 0 ? c.steps : c.episodes; }
@@ -27,6 +29,7 @@ std::vector<TrainingResult> run_batch(const StochasticGame& game, const std::vec
         while (!run.done()) {
           std::int64_t n = run.advance(1 << 14);
           if (progress && configs[i].steps > 0) progress->add(n);
+          throw_if_interrupted("the batch of training runs");  // Ctrl-C (where a command listens)
         }
         if (progress && configs[i].steps <= 0) progress->add(configs[i].episodes);
         results[i] = run.finish();

@@ -14,7 +14,9 @@ namespace nashgrid {
 inline std::uint64_t run_seed(std::uint64_t seed, std::uint64_t k) { return Rng::derive_seed(seed, k); }
 
 // jobs <= 0 means one per hardware thread. `progress` may be null. The first exception a
-// run throws is rethrown after every worker stopped.
+// run throws is rethrown after every worker stopped; a signal noted by core/interrupt.h
+// (Ctrl-C where the command installed the handlers) stops every run within 16,384 steps and
+// throws Interrupted.
 std::vector<TrainingResult> run_batch(const StochasticGame& game, const std::vector<TrainingConfig>& configs,
                                       const ExactReference* exact, int jobs, ProgressBar* progress = nullptr);
 

@@ -9,6 +9,7 @@
 
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/interrupt.h"
 #include "nashgrid/report/reproduction_context.h"
 
 namespace nashgrid {
@@ -63,10 +64,14 @@ ReproductionSummary reproduce_paper(const ReproductionOptions& options, std::ost
   ReproductionContext ctx{options, log, html, numbers};
   ctx.seeds = options.seeds > 0 ? options.seeds : (options.quick ? 3 : 20);
 
-  write_analysis_sections(ctx);
-  write_viewer_section(ctx);
-  write_learning_sections(ctx);
-  write_more_robots_section(ctx);
+  // A signal (Ctrl-C where the caller listens: the command, the Python module) stops the run
+  // between sections and inside the learning batches; report.html is then not written.
+  for (auto* section : {write_analysis_sections, write_viewer_section, write_learning_sections,
+                        write_more_robots_section}) {
+    throw_if_interrupted("the reproduction");
+    section(ctx);
+  }
+  throw_if_interrupted("the reproduction");
 
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   html.begin_section("settings", "Settings of this run");

@@ -4,8 +4,8 @@
 #include <condition_variable>
 #include <csignal>
 #include <exception>
-#include <mutex>
 #include <iostream>
+#include <mutex>
 #include <optional>
 #include <ostream>
 #include <thread>
@@ -17,7 +17,8 @@
 namespace nashgrid::python {
 namespace {
 
-py::dict reproduce(const std::string& out, bool quick, int jobs, int seeds, std::uint64_t seed, bool progress) {
+py::dict reproduce(const std::string& out, bool quick, int jobs, int seeds, std::uint64_t seed,
+                   bool progress) {
   ReproductionOptions o;
   o.out_dir = out;
   o.quick = quick;

@@ -38,9 +38,11 @@ const bool registered = register_command(5, "reproduce", [](CLI::App& app) {
     try {
       summary = reproduce_paper(*opts, *quiet ? null_stream : std::cerr);
     } catch (const Interrupted& e) {
-      throw Interrupted(e.signal(), std::string(e.what()) + "; " + *out +
-                                        "/report.html was not written by this run (the data files of the sections "
-                                        "that finished are in " + *out + "/data)");
+      throw Interrupted(e.signal(),
+                        std::string(e.what()) + "; " + *out +
+                            "/report.html was not written by this run (the data files of the sections "
+                            "that finished are in " +
+                            *out + "/data)");
     }
     std::cout << "compared " << summary.compared << " published numbers, " << summary.differences
               << " differ from ours (each marked with its reason)\n"

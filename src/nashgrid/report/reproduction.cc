@@ -66,8 +66,8 @@ ReproductionSummary reproduce_paper(const ReproductionOptions& options, std::ost
 
   // A signal (Ctrl-C where the caller listens: the command, the Python module) stops the run
   // between sections and inside the learning batches; report.html is then not written.
-  for (auto* section : {write_analysis_sections, write_viewer_section, write_learning_sections,
-                        write_more_robots_section}) {
+  for (auto* section :
+       {write_analysis_sections, write_viewer_section, write_learning_sections, write_more_robots_section}) {
     throw_if_interrupted("the reproduction");
     section(ctx);
   }

@@ -115,6 +115,53 @@ TEST(ReliabilityCommand, StdoutWriteErrorIsAFailure) {
   }
 }
 
+// Item 8: --resume accepted a checkpoint after the scenario's content changed (goal reward,
+// other_goal, step, swap, goals, collision); the checkpoint now carries the run's identity
+// (options, sizes, hashes of the exact law and rewards) and a mismatch is refused, named.
+TEST(ReliabilityCommand, ResumeRefusesAnotherScenarioOrOptionsAndSaysWhatDiffers) {
+  const auto dir = temp_dir() / "identity";
+  std::filesystem::remove_all(dir);
+  const std::string same =
+      write_temp("identity-same.yaml", builtin_with("paper-1", "goal: 100", "goal: 100"));
+  const std::string train = std::string(NASHGRID_BINARY) + " train " + same + " --steps 200000000 --quiet";
+  const std::string script = "(" + train + " --out " + dir.string() +
+                             " & pid=$!; sleep 1; kill -TERM $pid; wait $pid) > /dev/null 2>&1";
+  ASSERT_EQ(std::system(script.c_str()) >= 0, true);
+  ASSERT_TRUE(std::filesystem::exists(dir / "checkpoint.ckpt"));
+  const auto resume = [&](const std::string& scenario, const std::string& extra) {
+    return run("train " + scenario + " --steps 200000000 --quiet --resume " + dir.string() + extra, 60);
+  };
+  struct Case {
+    std::string scenario, extra, says;
+  };
+  const std::vector<Case> cases = {
+      {write_temp("identity-goal.yaml", builtin_with("paper-1", "goal: 100", "goal: 50")), "",
+       "the scenario's rewards differ"},
+      {write_temp("identity-collision.yaml", builtin_with("paper-1", "collision: -1", "collision: -2")), "",
+       "the scenario's rewards differ"},
+      {write_temp("identity-step.yaml", builtin_with("paper-1", "step: 0", "step: -1")), "",
+       "the scenario's rewards differ"},
+      {same, " --set discount=0.9", "discount was 99/100, is 9/10"},
+      {same, " --seed 5", "the seed differs (--seed)"},
+      {same, " --exploit-prob 0.25", "exploit_prob was 0.5, is 0.25"},
+  };
+  for (const auto& c : cases) {
+    const auto r = resume(c.scenario, c.extra);
+    EXPECT_EQ(r.code, 2) << c.scenario << c.extra << ": " << r.out;
+    EXPECT_NE(r.out.find("this checkpoint belongs to another run: " + c.says), std::string::npos) << r.out;
+    EXPECT_TRUE(one_line(r.out)) << r.out;
+  }
+  // A checkpoint of the format before the identity is named as such, not as damage.
+  const std::string text = "\n#nashgrid-training-checkpoint-v3 123\n#counters 1 2 3\n";
+  std::ofstream(dir / "checkpoint.ckpt", std::ios::binary) << text;
+  const auto old = resume(same, "");
+  EXPECT_EQ(old.code, 2) << old.out;
+  EXPECT_NE(old.out.find("written by another version of nashgrid (nashgrid-training-checkpoint-v3"),
+            std::string::npos)
+      << old.out;
+  std::filesystem::remove_all(dir);
+}
+
 // Items 9 and 10: SIGINT / SIGTERM killed training without a word or a checkpoint; a kill
 // during a checkpoint write left its temporary behind for good.
 TEST(ReliabilityCommand, SignalsStopTrainingWithACheckpoint) {

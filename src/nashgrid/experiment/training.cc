@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <optional>
+#include <string_view>
 
 #include "nashgrid/analysis/nash_value_iteration.h"
 #include "nashgrid/core/error.h"
@@ -20,7 +23,27 @@ std::string hex(double v) {
   std::snprintf(buf, sizeof buf, "%a", v);
   return buf;
 }
-constexpr const char* kMagic = "nashgrid-training-checkpoint-v3";
+constexpr const char* kMagic = "nashgrid-training-checkpoint-v4";
+constexpr std::string_view kMagicPrefix = "#nashgrid-training-checkpoint-";
+
+// FNV-1a, 64 bits: enough to tell two games apart (not a defence against forgery).
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ULL;
+  void bytes(const void* p, std::size_t n) {
+    for (const auto* c = static_cast<const unsigned char*>(p); n-- > 0; ++c) {
+      h ^= *c;
+      h *= 1099511628211ULL;
+    }
+  }
+  template <class T>
+  void add(const T& v) {
+    bytes(&v, sizeof v);
+  }
+  void text(const std::string& t) {
+    add(t.size());
+    bytes(t.data(), t.size());
+  }
+};
 }  // namespace
 
 double ExactReference::tolerance() const {
@@ -277,24 +300,112 @@ TrainingResult TrainingRun::finish() {
   return r;
 }
 
-std::uint64_t TrainingRun::fingerprint() const {
-  std::string text = config_.describe() + " players=" + std::to_string(game_->num_players()) +
-                     " states=" + std::to_string(game_->num_states()) +
-                     " joints=" + std::to_string(game_->total_joint_actions()) +
-                     " transitions=" + std::to_string(game_->num_transitions()) +
-                     " discount=" + hex(game_->discount()) + " start=" + std::to_string(game_->start_state());
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
-  for (unsigned char ch : text) {
-    h ^= ch;
-    h *= 1099511628211ULL;
+std::vector<std::string> TrainingRun::identity() const {
+  const StochasticGame& g = *game_;
+  // Each outcome kind's probability and rewards, exact and double, digested once.
+  std::vector<std::uint64_t> kind_law(g.num_outcome_kinds()), kind_reward(g.num_outcome_kinds());
+  for (std::size_t k = 0; k < g.num_outcome_kinds(); ++k) {
+    const OutcomeKind& o = g.outcome_kind(static_cast<std::uint32_t>(k));
+    Fnv law, reward;
+    law.text(to_string(o.prob_exact));
+    law.add(o.prob);
+    for (std::size_t p = 0; p < o.reward.size(); ++p) {
+      reward.text(to_string(o.reward_exact[p]));
+      reward.add(o.reward[p]);
+    }
+    kind_law[k] = law.h;
+    kind_reward[k] = reward.h;
   }
-  return h;
+  Fnv law, reward;
+  for (StateId s = 0; s < g.num_states(); ++s) {
+    law.add(g.is_terminal(s));
+    for (int c : g.positions(s)) law.add(c);
+    for (int p = 0; p < g.num_players(); ++p) {
+      auto legal = g.legal_actions(s, p);
+      law.add(legal.size());
+      law.bytes(legal.data(), legal.size());
+    }
+    for (int a = 0, m = g.num_joint_actions(s); a < m; ++a) {
+      auto ts = g.transitions(s, a);
+      law.add(ts.size());
+      reward.add(ts.size());
+      for (const Transition& t : ts) {
+        law.add(t.next);
+        law.add(kind_law[t.kind]);
+        reward.add(kind_reward[t.kind]);
+      }
+    }
+  }
+  std::vector<std::string> words;
+  std::string options = config_.describe();
+  std::replace(options.begin(), options.end(), '\n', ' ');
+  for (std::size_t i = 0; i < options.size();) {
+    std::size_t j = options.find(' ', i);
+    if (j == std::string::npos) j = options.size();
+    if (j > i) words.push_back(options.substr(i, j - i));
+    i = j + 1;
+  }
+  words.push_back("players=" + std::to_string(g.num_players()));
+  words.push_back("states=" + std::to_string(g.num_states()));
+  words.push_back("joint_actions=" + std::to_string(g.total_joint_actions()));
+  words.push_back("transitions=" + std::to_string(g.num_transitions()));
+  std::string start = g.state_label(g.start_state());
+  std::replace(start.begin(), start.end(), ' ', '_');
+  std::replace(start.begin(), start.end(), '\n', '_');
+  words.push_back("start=" + start);
+  words.push_back("discount=" + to_string(g.discount_exact()));
+  words.push_back(fmt::format("transition_law={:016x}", law.h));
+  words.push_back(fmt::format("rewards={:016x}", reward.h));
+  return words;
 }
+
+namespace {
+// "steps was 100000, is 200000; the rewards differ" for the words of two identities.
+std::string identity_difference(const std::vector<std::string>& was, const std::vector<std::string>& is) {
+  auto split = [](const std::string& w) {
+    auto eq = w.find('=');
+    return std::pair{w.substr(0, eq), eq == std::string::npos ? std::string() : w.substr(eq + 1)};
+  };
+  // The options' hex floats (bit-exact) as the shortest decimals that read back to them.
+  auto readable = [](const std::string& v) {
+    if (v.find("0x") == std::string::npos) return v;
+    std::string out;
+    for (std::size_t i = 0; i < v.size();) {
+      std::size_t j = std::min(v.find(',', i), v.size());
+      out += (out.empty() ? "" : ",") + fmt::format("{}", std::strtod(v.substr(i, j - i).c_str(), nullptr));
+      i = j + 1;
+    }
+    return out;
+  };
+  std::vector<std::string> parts;
+  for (const auto& w : is) {
+    auto [key, now] = split(w);
+    std::optional<std::string> then;
+    for (const auto& o : was)
+      if (split(o).first == key) then = split(o).second;
+    if (then == now) continue;
+    if (!then)
+      parts.push_back(key + " is new");
+    else if (key == "transition_law")
+      parts.push_back("the scenario's transition law differs (map, moves, probabilities, goals or start)");
+    else if (key == "seed")  // the run's seed, derived from --seed: its number says nothing to people
+      parts.push_back("the seed differs (--seed)");
+    else if (key == "rewards")
+      parts.push_back("the scenario's rewards differ (goal, collision, step or other rewards)");
+    else
+      parts.push_back(key + " was " + readable(*then) + ", is " + readable(now));
+  }
+  return parts.empty() ? "the run's identity differs" : fmt::format("{}", fmt::join(parts, "; "));
+}
+}  // namespace
 
 std::string TrainingRun::checkpoint() const {
   StateWriter w;
   w.tag(kMagic);
-  w.u64(fingerprint());
+  w.tag("identity");
+  const auto words = identity();
+  w.u64(words.size());
+  for (const auto& word : words) w.str(word);
   w.tag("counters");
   w.i64(total_steps_);
   w.i64(episode_steps_);
@@ -334,12 +445,28 @@ std::string TrainingRun::checkpoint() const {
 }
 
 void TrainingRun::restore(const std::string& text, const std::string& source) {
+  {
+    // A checkpoint of another format version: say so instead of "damaged".
+    const std::string_view all(text);
+    const std::size_t b = std::min(all.find_first_not_of(" \n"), all.size());
+    const std::string_view head = all.substr(b, all.find_first_of(" \n", b) - b);
+    if (head.starts_with(kMagicPrefix) && head.substr(1) != kMagic)
+      throw InputError({source, 0, 0, ""}, "this checkpoint was written by another version of nashgrid (" +
+                                               std::string(head.substr(1, 48)) + "; this one reads " +
+                                               kMagic + "): run the training again without --resume");
+  }
   StateReader r(text, source);
   r.tag(kMagic);
-  if (r.u64() != fingerprint())
+  r.tag("identity");
+  const std::uint64_t n_words = r.u64();
+  if (n_words > 1000) throw InputError({source, 0, 0, "identity"}, "bad checkpoint: too many identity words");
+  std::vector<std::string> was;
+  for (std::uint64_t i = 0; i < n_words; ++i) was.push_back(r.str());
+  if (const auto now = identity(); was != now)
     throw InputError({source, 0, 0, ""},
-                     "this checkpoint belongs to another run (different scenario or options); "
-                     "resume with exactly the options of the interrupted run");
+                     "this checkpoint belongs to another run: " + identity_difference(was, now) +
+                         "; resume with exactly the scenario and options of the "
+                         "interrupted run");
   r.tag("counters");
   total_steps_ = r.i64();
   episode_steps_ = r.i64();

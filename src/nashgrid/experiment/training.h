@@ -156,7 +156,10 @@ class TrainingRun {
  private:
   void play_step();
   CheckpointRecord measure();
-  std::uint64_t fingerprint() const;
+  // What a checkpoint must match to be resumed, as key=value words: every option of the run,
+  // the game's sizes and discount, and hashes of its transition law (states, legal moves,
+  // successors, exact probabilities) and of its rewards (exact), so a mismatch is named.
+  std::vector<std::string> identity() const;
 
   const StochasticGame* game_;
   TrainingConfig config_;

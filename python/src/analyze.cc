@@ -16,20 +16,6 @@
 namespace nashgrid::python {
 namespace {
 
-std::string status_name(Certificate::Status s) {
-  switch (s) {
-    case Certificate::Status::kExact:
-      return "exact";
-    case Certificate::Status::kApproximate:
-      return "approximate";
-    case Certificate::Status::kUnchecked:
-      return "unchecked";
-    case Certificate::Status::kViolated:
-      break;
-  }
-  return "violated";
-}
-
 // One analysis; everything the renderings need stays alive with it.
 struct Analysis {
   GamePtr game;
@@ -249,7 +235,7 @@ void bind_analyze(py::module_& m) {
           "certificate",
           [](const Analysis& a) {
             py::dict d;
-            d["status"] = status_name(a.cert.status);
+            d["status"] = Certificate::status_name(a.cert.status);
             d["certified"] = a.cert.certified();
             d["summary"] = a.cert.summary(*a.game);
             d["max_gain"] = fraction(a.cert.max_gain);
@@ -310,7 +296,7 @@ void bind_analyze(py::module_& m) {
               py::dict d;
               d["rules"] = f.rules;
               d["start_values"] = fractions(state_values(g, f.certificate, g.start_state()));
-              d["certificate"] = status_name(f.certificate.status);
+              d["certificate"] = Certificate::status_name(f.certificate.status);
               d["certified"] = f.certificate.certified();
               d["converged"] = f.converged;
               std::vector<std::vector<Rational>> st;

@@ -342,6 +342,20 @@ std::string Certificate::worst_deviation(const StochasticGame& game) const {
          " once in state " + game.state_label(worst_state);
 }
 
+const char* Certificate::status_name(Status s) {
+  switch (s) {
+    case Status::kExact:
+      return "exact";
+    case Status::kApproximate:
+      return "approximate";
+    case Status::kUnchecked:
+      return "unchecked";
+    case Status::kViolated:
+      break;
+  }
+  return "violated";
+}
+
 std::string Certificate::summary(const StochasticGame& game) const {
   switch (status) {
     case Status::kExact:

@@ -38,6 +38,9 @@ struct Certificate {
   bool proven_irrational = false;
   std::string unchecked_reason;  // for kUnchecked
   bool certified() const { return status == Status::kExact || status == Status::kApproximate; }
+  // "exact", "approximate", "violated" or "unchecked": the word the text, JSON, Python and
+  // viewer outputs use.
+  static const char* status_name(Status s);
   std::string summary(const StochasticGame& game) const;  // one sentence
   // "robot 1 gains 3.2e-12 by playing Up once in state 3,4" (where max_gain is attained).
   std::string worst_deviation(const StochasticGame& game) const;

@@ -32,19 +32,7 @@ json vec(const std::vector<Rational>& v, bool exact, bool decimal) {
   return a;
 }
 
-std::string status_name(Certificate::Status s) {
-  switch (s) {
-    case Certificate::Status::kExact:
-      return "exact";
-    case Certificate::Status::kApproximate:
-      return "approximate";
-    case Certificate::Status::kUnchecked:
-      return "unchecked";
-    case Certificate::Status::kViolated:
-      break;
-  }
-  return "violated";
-}
+std::string status_name(Certificate::Status s) { return Certificate::status_name(s); }
 
 bool has_self_loop(const StochasticGame& g, StateId s) {
   for (int j = 0; j < g.num_joint_actions(s); ++j)

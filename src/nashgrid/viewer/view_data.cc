@@ -22,20 +22,6 @@ double rounded(double x) {
   return std::round(x * scale) / scale;
 }
 
-std::string status_text(Certificate::Status s) {
-  switch (s) {
-    case Certificate::Status::kExact:
-      return "exact";
-    case Certificate::Status::kApproximate:
-      return "approximate";
-    case Certificate::Status::kUnchecked:
-      return "unchecked";
-    case Certificate::Status::kViolated:
-      break;
-  }
-  return "violated";
-}
-
 // The step equilibrium_path takes from s: the most probable joint action (lowest index on
 // ties) and its most probable outcome (first on ties).
 std::pair<int, int> path_step(const StochasticGame& g, const ExactPolicy& policy, StateId s) {
@@ -296,7 +282,7 @@ json Builder::build() {
     for (int p = 0; p < n; ++p)
       start_values.push_back(to_string(cert.values[static_cast<std::size_t>(g_.start_state()) * n + p]));
     j["equilibrium"] = {{"rule", in_.rule},
-                        {"status", status_text(cert.status)},
+                        {"status", Certificate::status_name(cert.status)},
                         {"summary", cert.summary(g_)},
                         {"startValues", start_values}};
     if (!in_.learned_name.empty()) j["learned"] = in_.learned_name;

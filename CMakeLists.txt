@@ -257,6 +257,21 @@ if(NASHGRID_TESTS)
   endforeach()
 endif()
 
+if(NASHGRID_TESTS)
+  # Issue 10 item 17: `analyze` on random small scenarios (maps, robots, rules, rewards,
+  # overrides), each under a time limit: it ends, certified or with an honest exit 2 / 3. In
+  # the sanitizer build two robots only (three are ~10x slower there) and fewer cases.
+  if(NASHGRID_SANITIZE)
+    set(soak_args --cases 15 --max-robots 2)
+  else()
+    set(soak_args --cases 30)
+  endif()
+  add_test(NAME analyze_soak
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/soak/analyze_soak.py
+                   $<TARGET_FILE:nashgrid> ${soak_args} --timeout 300 --keep ${CMAKE_CURRENT_BINARY_DIR}/soak)
+  set_tests_properties(analyze_soak PROPERTIES TIMEOUT 1500)
+endif()
+
 if(NASHGRID_TESTS AND NOT NASHGRID_SANITIZE)
   # The main job end to end: a quick reproduction, opened in headless Chromium (skipped, exit
   # 77, where no Chromium is installed). Not in the sanitizer build: there CLP's many large

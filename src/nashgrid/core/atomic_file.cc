@@ -36,6 +36,11 @@ bool write_all(int fd, std::string_view content) {
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  write_file_atomically_in_pieces(path, [content](const PieceWriter& write) { write(content); });
+}
+
+void write_file_atomically_in_pieces(const std::filesystem::path& path,
+                                     const std::function<void(const PieceWriter&)>& produce) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);  // through links
@@ -45,8 +50,16 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     // (which would replace the device node by a regular file).
     const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
     if (fd < 0) throw IoError("cannot write '" + path.string() + "': " + std::strerror(errno));
-    const bool ok = write_all(fd, content);
-    const int err = errno;
+    bool ok = true;
+    int err = 0;
+    try {
+      produce([&](std::string_view piece) {
+        if (ok && !write_all(fd, piece)) ok = false, err = errno;
+      });
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
     if (::close(fd) != 0 || !ok)
       throw IoError("cannot write '" + path.string() + "': " + std::strerror(ok ? errno : err));
     return;
@@ -65,8 +78,19 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw IoError("cannot write '" + path.string() + "': " + std::strerror(errno));
-  if (!write_all(fd, content)) {
-    const int err = errno;
+  bool ok = true;
+  int err = 0;
+  try {
+    // After a failed write the remaining pieces are skipped (produce still runs to its end).
+    produce([&](std::string_view piece) {
+      if (ok && !write_all(fd, piece)) ok = false, err = errno;
+    });
+  } catch (...) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  if (!ok) {
     ::close(fd);
     ::unlink(tmp.c_str());
     throw IoError("cannot write '" + path.string() + "': " + std::strerror(err));
@@ -76,9 +100,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     throw IoError("cannot write '" + path.string() + "': " + std::strerror(errno));
   }
   if (::rename(tmp.c_str(), target.c_str()) != 0) {
-    int err = errno;
+    const int rename_err = errno;
     ::unlink(tmp.c_str());
-    throw IoError("cannot rename into '" + path.string() + "': " + std::strerror(err));
+    throw IoError("cannot rename into '" + path.string() + "': " + std::strerror(rename_err));
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string_view>
 
 namespace nashgrid {
@@ -13,6 +14,13 @@ namespace nashgrid {
 // (/dev/stdout, /dev/full, a FIFO) is written in place, since renaming over it would replace
 // the node; a folder is refused.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
+// The same for content made in pieces: `produce` hands each piece, in order, to the function
+// it is given, which writes it out (so a file of many megabytes is never held whole). If
+// `produce` throws, the target is left as it was and the exception goes on.
+using PieceWriter = std::function<void(std::string_view)>;
+void write_file_atomically_in_pieces(const std::filesystem::path& path,
+                                     const std::function<void(const PieceWriter&)>& produce);
 
 // Removes the temporaries NAME.tmp.PID.N that a killed writer left in `dir` (those of live
 // processes other than this one are kept). Returns how many were removed.

@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -126,6 +127,85 @@ TEST(Training, MetricsOfAOneStepGameByHand) {
 
 // corridor(2, 2): two steps to either goal whatever happens... with Back allowed from cell 1.
 // Explore-only runs with an episode cap of 1 step never finish an episode: all are cut.
+// episodes.csv is formatted in place, in pieces of ~1 MiB, with integral values printed as
+// integers: the text must be what formatting every field with number_text gives, for values
+// at the edges of that shortcut (-0, 2^53, 1e16, NaN, tiny and huge numbers), over enough
+// rows to cross several pieces, and the file must hold the same bytes.
+TEST(ResultFiles, EpisodesCsvIsNumberTextOfEveryField) {
+  const std::vector<double> edges = {0.0,
+                                     -0.0,
+                                     1.0,
+                                     -1.0,
+                                     100,
+                                     99,
+                                     0.1,
+                                     94.14801494009998,
+                                     1e15,
+                                     1e16,
+                                     -1e16,
+                                     0x1p53,
+                                     0x1p53 - 1,
+                                     -0x1p53 + 1,
+                                     0x1p53 + 2,
+                                     1e300,
+                                     5e-324,
+                                     -2.5,
+                                     1e-5,
+                                     std::nan(""),
+                                     123456789012345.0,
+                                     1234567890123456.7};
+  Rng rng(21);
+  TrainingResult r;
+  const std::size_t n = 3, rows = 60000;
+  for (std::size_t i = 0; i < rows; ++i) {
+    r.episodes.push_back({static_cast<std::int64_t>(i), static_cast<std::int64_t>(rng.uniform_int(1 << 20)),
+                          rng.uniform_int(2) == 1});
+    for (std::size_t p = 0; p < 2 * n; ++p) {
+      const std::uint64_t k = rng.uniform_int(3);
+      double v =
+          k == 0   ? edges[rng.uniform_int(edges.size())]
+          : k == 1 ? std::floor((rng.uniform01() - 0.5) * 1e6)
+                   : (rng.uniform01() - 0.5) * std::pow(10.0, static_cast<double>(rng.uniform_int(40)) - 20);
+      (p < n ? r.episode_returns : r.episode_discounted_returns).push_back(v);
+    }
+  }
+  std::string expected =
+      "episode,length,truncated,return_1,return_2,return_3,discounted_return_1,"
+      "discounted_return_2,discounted_return_3\n";
+  for (std::size_t i = 0; i < rows; ++i) {
+    const auto& e = r.episodes[i];
+    expected += std::to_string(e.episode) + "," + std::to_string(e.length) + "," + (e.truncated ? "1" : "0");
+    for (double v : r.returns(i, n)) expected += "," + number_text(v);
+    for (double v : r.discounted_returns(i, n)) expected += "," + number_text(v);
+    expected += "\n";
+  }
+  ASSERT_GT(expected.size(), std::size_t{3} << 20);
+  EXPECT_EQ(episodes_csv(r), expected);
+  const auto file =
+      std::filesystem::temp_directory_path() / ("nashgrid_episodes_" + std::to_string(::getpid()));
+  write_file_atomically_in_pieces(file, [&r](const PieceWriter& write) { write_episodes_csv(r, write); });
+  EXPECT_EQ(read_file(file), expected);
+  std::filesystem::remove(file);
+}
+
+// A producer that fails leaves the target as it was and no temporary behind.
+TEST(ResultFiles, FailedProducerReplacesNothing) {
+  const auto dir = std::filesystem::temp_directory_path() / ("nashgrid_pieces_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / "f", "old");
+  EXPECT_THROW(write_file_atomically_in_pieces(dir / "f",
+                                               [](const PieceWriter& write) {
+                                                 write("new, half");
+                                                 throw SolverError("not finite");
+                                               }),
+               SolverError);
+  EXPECT_EQ(read_file(dir / "f"), "old");
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Training, EpisodeCapCutsEpisodes) {
   auto g = test_games::corridor_game(3, 3, Rational(9, 10));
   TrainingConfig c = small_config(Algorithm::kNashQ, 20, 0.0);

@@ -63,36 +63,58 @@ json nest_q(const StochasticGame& game, StateId s, const std::vector<double>& fl
 }
 }  // namespace
 
-std::string episodes_csv(const TrainingResult& r) {
+namespace {
+// Appends v as fmt's "{}" (the shortest text that reads back to v) would, as number_text does.
+// Integral values below 2^53 in magnitude (the undiscounted returns, mostly) are printed as
+// the integers they are, which is what "{}" gives for them (fixed notation up to 1e16) but
+// without the shortest-digits search; -0 keeps its sign through fmt.
+char* put_number(char* p, double v) {
+  if (std::isnan(v)) {
+    std::memcpy(p, "nan", 3);
+    return p + 3;
+  }
+  if (v == std::trunc(v) && std::abs(v) < 0x1p53 && !(v == 0 && std::signbit(v)))
+    return fmt::format_to(p, FMT_COMPILE("{}"), static_cast<std::int64_t>(v));
+  return fmt::format_to(p, FMT_COMPILE("{}"), v);
+}
+}  // namespace
+
+void write_episodes_csv(const TrainingResult& r, const PieceWriter& write) {
   std::string out = "episode,length,truncated";
   const std::size_t n = r.episodes.empty() ? 0 : r.episode_returns.size() / r.episodes.size();
   for (std::size_t p = 1; p <= n; ++p) out += fmt::format(",return_{}", p);
   for (std::size_t p = 1; p <= n; ++p) out += fmt::format(",discounted_return_{}", p);
   out += '\n';
-  // Millions of rows: each formatted in place into a line buffer with a compiled format (the
-  // same text as number_text per value: fmt's shortest round-trip form), then appended.
-  // Building it with a temporary string per field took longer than the training itself.
-  std::vector<char> line(64 + 2 * n * 32);  // an int64 is <= 20 characters, a double <= 24
-  // An upper bound on the size, so the text is never moved while it grows (the pages beyond
-  // what is written are never touched).
-  out.reserve(out.size() + r.episodes.size() * line.size());
+  // Millions of rows: each formatted in place with compiled formats into a buffer of about
+  // 1 MiB, which is handed on when full (building the text with a temporary string per field
+  // took longer than the training itself; holding it whole cost a page fault per 4 KiB).
+  const std::size_t line_max = 64 + 2 * n * 32;  // an int64 is <= 20 characters, a double <= 24
+  const std::size_t chunk = std::max<std::size_t>(std::size_t{1} << 20, 4 * line_max);
+  std::vector<char> buf(chunk + line_max);
+  std::memcpy(buf.data(), out.data(), std::min(out.size(), buf.size()));
+  char* p = buf.data();
+  if (out.size() > buf.size()) {  // only with thousands of players
+    write(out);
+  } else {
+    p += out.size();
+  }
   for (std::size_t i = 0; i < r.episodes.size(); ++i) {
     const auto& e = r.episodes[i];
-    char* p = fmt::format_to(line.data(), FMT_COMPILE("{},{},{}"), e.episode, e.length, e.truncated ? 1 : 0);
-    const auto put = [&p](double v) {
-      *p++ = ',';
-      if (std::isnan(v)) {
-        std::memcpy(p, "nan", 3);
-        p += 3;
-      } else {
-        p = fmt::format_to(p, FMT_COMPILE("{}"), v);
-      }
-    };
-    for (double v : r.returns(i, n)) put(v);
-    for (double v : r.discounted_returns(i, n)) put(v);
+    p = fmt::format_to(p, FMT_COMPILE("{},{},{}"), e.episode, e.length, e.truncated ? 1 : 0);
+    for (double v : r.returns(i, n)) *p++ = ',', p = put_number(p, v);
+    for (double v : r.discounted_returns(i, n)) *p++ = ',', p = put_number(p, v);
     *p++ = '\n';
-    out.append(line.data(), static_cast<std::size_t>(p - line.data()));
+    if (static_cast<std::size_t>(p - buf.data()) >= chunk) {
+      write({buf.data(), static_cast<std::size_t>(p - buf.data())});
+      p = buf.data();
+    }
   }
+  if (p != buf.data()) write({buf.data(), static_cast<std::size_t>(p - buf.data())});
+}
+
+std::string episodes_csv(const TrainingResult& r) {
+  std::string out;
+  write_episodes_csv(r, [&out](std::string_view piece) { out += piece; });
   return out;
 }
 
@@ -194,7 +216,8 @@ std::string q_json(const StochasticGame& game, const TrainingResult& r) {
 
 void write_training_outputs(const std::filesystem::path& dir, const StochasticGame& game,
                             const TrainingResult& r, const std::string& scenario) {
-  write_file_atomically(dir / "episodes.csv", episodes_csv(r));
+  write_file_atomically_in_pieces(dir / "episodes.csv",
+                                  [&r](const PieceWriter& write) { write_episodes_csv(r, write); });
   write_file_atomically(dir / "checkpoints.csv", checkpoints_csv(r, game.num_players()));
   write_file_atomically(dir / "summary.json", summary_json(game, r, scenario));
   write_file_atomically(dir / "q.json", q_json(game, r));

@@ -8,11 +8,14 @@
 #include <filesystem>
 #include <string>
 
+#include "nashgrid/core/atomic_file.h"
 #include "nashgrid/experiment/training.h"
 
 namespace nashgrid {
 
 std::string episodes_csv(const TrainingResult& result);
+// The same text in pieces of about 1 MiB, each handed to `write` (for a file).
+void write_episodes_csv(const TrainingResult& result, const PieceWriter& write);
 std::string checkpoints_csv(const TrainingResult& result, int num_players);
 std::string summary_json(const StochasticGame& game, const TrainingResult& result,
                          const std::string& scenario);

@@ -192,6 +192,14 @@ struct Profiles {
   }
   int action(std::size_t k, int p) const { return static_cast<int>((k / stride[p]) % g.num_actions(p)); }
   std::size_t with(std::size_t k, int p, int b) const { return k + (b - action(k, p)) * stride[p]; }
+  // Calls f(q) for every profile q in which player p plays a, in increasing order of q (the
+  // order of a loop over all profiles that skips the others, without a division per profile).
+  template <class F>
+  void for_each_with(int p, int a, F&& f) const {
+    const std::size_t s = stride[p], period = s * static_cast<std::size_t>(g.num_actions(p));
+    for (std::size_t base = static_cast<std::size_t>(a) * s; base < g.num_profiles(); base += period)
+      for (std::size_t q = base; q < base + s; ++q) f(q);
+  }
 };
 
 double payoff_scale(const NormalFormGame<double>& g) {
@@ -270,8 +278,11 @@ std::vector<double> correlated(const NormalFormGame<double>& g, CeObjective obj,
         for (int b = 0; b < na; ++b) {
           if (a == b) continue;  // sum_{q: q_p = a} pi(q) (u_p(b, q_-p) - u_p(q)) <= 0
           double* row = lp.add_row(-kInf, 0.0);
-          for (std::size_t q = 0; q < k; ++q)
-            if (pr.action(q, p) == a) row[q] = (g.payoff(pr.with(q, p, b), p) - g.payoff(q, p)) / scale;
+          const std::size_t to_b = static_cast<std::size_t>(b) * pr.stride[p];
+          const std::size_t from_a = static_cast<std::size_t>(a) * pr.stride[p];
+          pr.for_each_with(p, a, [&](std::size_t q) {
+            row[q] = (g.payoff(q - from_a + to_b, p) - g.payoff(q, p)) / scale;
+          });
         }
     }
     if (t >= 0) {  // t <= sum_q pi(q) u_p(q)
@@ -417,9 +428,13 @@ double correlated_regret(const NormalFormGame<double>& g, const std::vector<doub
   for (int p = 0; p < g.num_players(); ++p)
     for (int a = 0; a < g.num_actions(p); ++a)
       for (int b = 0; b < g.num_actions(p); ++b) {
+        // The profiles with p at a in increasing order: the same sum, term by term, as a loop
+        // over every profile that skips the others.
+        const std::size_t to_b = static_cast<std::size_t>(b) * pr.stride[p];
+        const std::size_t from_a = static_cast<std::size_t>(a) * pr.stride[p];
         double gain = 0;
-        for (std::size_t q = 0; q < g.num_profiles(); ++q)
-          if (pr.action(q, p) == a) gain += d[q] * (g.payoff(pr.with(q, p, b), p) - g.payoff(q, p));
+        pr.for_each_with(
+            p, a, [&](std::size_t q) { gain += d[q] * (g.payoff(q - from_a + to_b, p) - g.payoff(q, p)); });
         worst = std::max(worst, gain);
       }
   return worst;

@@ -29,6 +29,10 @@ std::vector<Rational> deviation_gains(const StochasticGame& game, const ExactPol
 
 namespace {
 
+bool is_one(const Rational& x) {
+  return mpz_cmp_ui(x.get_num_mpz_t(), 1) == 0 && mpz_cmp_ui(x.get_den_mpz_t(), 1) == 0;
+}
+
 // The worst one-shot gain found in a run of states: the first (state, player, action) in
 // order attaining the maximum, as one loop over all states would find it.
 struct WorstGain {
@@ -55,7 +59,7 @@ struct GainWorkspace {
   std::vector<std::vector<Rational>> by_action;
   std::vector<Rational> weight, q;
   std::vector<int> local, num_actions;
-  std::vector<char> needed;
+  std::vector<char> needed, weight_one;
   Rational term;
 
   void state_gains(const StochasticGame& game, const ExactPolicy& policy, const std::vector<Rational>& values,
@@ -67,6 +71,7 @@ struct GainWorkspace {
     local.resize(n);
     num_actions.resize(n);
     needed.resize(n);
+    weight_one.resize(n);
     for (int p = 0; p < n; ++p) {
       num_actions[p] = game.num_actions(s, p);
       by_action[p].resize(num_actions[p]);
@@ -88,9 +93,14 @@ struct GainWorkspace {
       for (int p = 0; p < n; ++p) {
         needed[p] = zero_players == 0 || zero_at == p;
         if (!needed[p]) continue;
-        weight[p] = 1;
+        weight_one[p] = 1;
         for (int o = 0; o < n; ++o)
-          if (o != p) weight[p] *= policy.strategy(s, o)[local[o]];
+          if (o != p && !is_one(policy.strategy(s, o)[local[o]])) weight_one[p] = 0;
+        if (!weight_one[p]) {
+          weight[p] = 1;
+          for (int o = 0; o < n; ++o)
+            if (o != p) weight[p] *= policy.strategy(s, o)[local[o]];
+        }
         any = true;
       }
       if (!any) continue;
@@ -98,18 +108,23 @@ struct GainWorkspace {
         if (needed[p]) q[p] = 0;
       for (const Transition& t : game.transitions(s, j)) {
         const OutcomeKind& k = game.outcome_kind(t.kind);
+        const bool certain = is_one(k.prob_exact);
         for (int p = 0; p < n; ++p) {
           if (!needed[p]) continue;
           term = beta * values[static_cast<std::size_t>(t.next) * n + p];
           term += k.reward_exact[p];
-          term *= k.prob_exact;
+          if (!certain) term *= k.prob_exact;
           q[p] += term;
         }
       }
       for (int p = 0; p < n; ++p)
         if (needed[p]) {
-          term = weight[p] * q[p];
-          by_action[p][local[p]] += term;
+          if (weight_one[p]) {
+            by_action[p][local[p]] += q[p];
+          } else {
+            term = weight[p] * q[p];
+            by_action[p][local[p]] += term;
+          }
         }
     }
     for (int p = 0; p < n; ++p)
@@ -120,8 +135,12 @@ struct GainWorkspace {
 }  // namespace
 
 Certificate certify_exact(const StochasticGame& game, const ExactPolicy& policy, int threads) {
-  Certificate c(game);
-  c.policy = policy;
+  return certify_exact(game, ExactPolicy(policy), threads);
+}
+
+Certificate certify_exact(const StochasticGame& game, ExactPolicy&& policy_in, int threads) {
+  Certificate c(std::move(policy_in));
+  const ExactPolicy& policy = c.policy;
   c.values = evaluate_policy_exact(game, policy);
   c.state_ok.assign(game.num_states(), 1);
   const std::size_t S = static_cast<std::size_t>(game.num_states());
@@ -239,19 +258,22 @@ double payoff_scale(const StochasticGame& game) {
 Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, double tolerance,
                     int threads) {
   ExactPolicy exact = rationalize(game, policy, tolerance);
-  Certificate best(game);
-  try {
-    best = certify_exact(game, exact, threads);
-  } catch (const ModelError& e) {
-    // Too large to evaluate exactly: report the double evaluation, marked unchecked.
-    best.policy = exact;
-    best.status = Certificate::Status::kUnchecked;
-    best.unchecked_reason = e.what();
-    for (double v : evaluate_policy(game, policy)) best.values.push_back(rational_from_double(v));
-    best.state_ok.assign(game.num_states(), 0);
-    return best;
-  }
+  Certificate best = [&] {
+    try {
+      return certify_exact(game, std::move(exact), threads);
+    } catch (const ModelError& e) {
+      // Too large to evaluate exactly: report the double evaluation, marked unchecked.
+      Certificate c(rationalize(game, policy, tolerance));
+      c.status = Certificate::Status::kUnchecked;
+      c.unchecked_reason = e.what();
+      for (double v : evaluate_policy(game, policy)) c.values.push_back(rational_from_double(v));
+      c.state_ok.assign(game.num_states(), 0);
+      return c;
+    }
+  }();
+  if (best.status == Certificate::Status::kUnchecked) return best;
   if (best.status == Certificate::Status::kExact) return best;
+  exact = best.policy;  // refined below, apart from the best certificate so far
   if (game.num_players() == 2) {
     // Rounds of exact refinement; each is a step of the fixed-support fixed-point map, which
     // ends at once when the fixed point is rational with small denominators. The rounds are

@@ -43,6 +43,7 @@ struct Certificate {
   std::string worst_deviation(const StochasticGame& game) const;
 
   explicit Certificate(const StochasticGame& g) : policy(g) {}
+  explicit Certificate(ExactPolicy p) : policy(std::move(p)) {}
 };
 
 // The smallest decimal with two significant digits that is >= x, written "3.2e-11" (exact:
@@ -56,6 +57,7 @@ std::size_t certificate_memory(const StochasticGame& game);
 // Checks an exact profile as it is; the one-shot deviation checks of the states are shared
 // by `threads` threads (0: all cores) on big games, with the same result for any number.
 Certificate certify_exact(const StochasticGame& game, const ExactPolicy& policy, int threads = 1);
+Certificate certify_exact(const StochasticGame& game, ExactPolicy&& policy, int threads = 1);
 
 // Certifies a profile computed in doubles: rounds it to small rationals, then, keeping each
 // state's supports, re-solves the indifference conditions exactly against the exact values

@@ -77,6 +77,37 @@ TEST(RandomGames, ExactAndIterativeEvaluationAgree) {
   }
 }
 
+// The exact evaluation takes shortcuts for weights of 1 (pure strategies, certain moves) and
+// for states off every cycle: on profiles pure in some states and mixed in others, on games
+// with and without cycles, its values satisfy the Bellman equation exactly.
+TEST(RandomGames, ExactEvaluationSolvesTheBellmanEquationExactly) {
+  Rng rng(20261221);
+  for (int trial = 0; trial < 80; ++trial) {
+    auto g = random_game(rng);
+    auto pi = random_profile(g, rng);
+    for (StateId s = 0; s < g.num_states(); ++s)
+      for (int p = 0; p < 2; ++p) {
+        auto st = pi.strategy(s, p);
+        for (auto& x : st) x.canonicalize();                  // random_profile's quarters may come as 2/4
+        if (st.empty() || rng.uniform_int(3) == 0) continue;  // a third stays mixed
+        const auto pick = rng.uniform_int(st.size());
+        for (std::size_t a = 0; a < st.size(); ++a) st[a] = a == pick ? 1 : 0;
+      }
+    const auto v = evaluate_policy_exact(g, pi);
+    for (StateId s = 0; s < g.num_states(); ++s) {
+      Rational rhs[2];
+      if (!g.is_terminal(s)) {
+        const auto q = state_q_exact(g, s, v);
+        for (int j = 0; j < g.num_joint_actions(s); ++j)
+          for (int p = 0; p < 2; ++p)
+            rhs[p] += pi.joint_probability(g, s, j) * q[static_cast<std::size_t>(j) * 2 + p];
+      }
+      for (int p = 0; p < 2; ++p)
+        ASSERT_EQ(v[static_cast<std::size_t>(s) * 2 + p], rhs[p]) << trial << " " << s;
+    }
+  }
+}
+
 TEST(RandomGames, BestResponseBoundsEveryOneShotDeviationAndCertificatesMatchNashConv) {
   Rng rng(7);
   int certified = 0;

@@ -5,6 +5,16 @@
 namespace nashgrid {
 
 template <class T>
+PolicyTable<T>::PolicyTable(const StochasticGame& game, Zero) : n_(game.num_players()) {
+  const StateId S = game.num_states();
+  first_.reserve(static_cast<std::size_t>(S) * n_ + 1);
+  first_.push_back(0);
+  for (StateId s = 0; s < S; ++s)
+    for (int p = 0; p < n_; ++p) first_.push_back(first_.back() + game.num_actions(s, p));
+  probs_.resize(first_.back());
+}
+
+template <class T>
 PolicyTable<T>::PolicyTable(const StochasticGame& game) : n_(game.num_players()) {
   const StateId S = game.num_states();
   first_.reserve(static_cast<std::size_t>(S) * n_ + 1);
@@ -12,10 +22,14 @@ PolicyTable<T>::PolicyTable(const StochasticGame& game) : n_(game.num_players())
   for (StateId s = 0; s < S; ++s)
     for (int p = 0; p < n_; ++p) first_.push_back(first_.back() + game.num_actions(s, p));
   probs_.resize(first_.back());
+  std::vector<T> uniform;  // [k]: 1 / k, formed once per number of actions
   for (StateId s = 0; s < S; ++s)
     for (int p = 0; p < n_; ++p) {
       auto st = strategy(s, p);
-      for (auto& x : st) x = T(1) / T(static_cast<int>(st.size()));
+      if (st.size() >= uniform.size())
+        for (std::size_t k = uniform.size(); k <= st.size(); ++k)
+          uniform.push_back(k == 0 ? T(0) : T(T(1) / T(static_cast<int>(k))));
+      for (auto& x : st) x = uniform[st.size()];
     }
 }
 
@@ -87,7 +101,7 @@ Rational simplest_rational_within(double x, double tol) {
 }
 
 ExactPolicy rationalize(const StochasticGame& game, const StationaryPolicy& policy, double tolerance) {
-  ExactPolicy out(game);
+  ExactPolicy out(game, ExactPolicy::Zero{});
   for (StateId s = 0; s < game.num_states(); ++s)
     for (int p = 0; p < game.num_players(); ++p) {
       auto in = policy.strategy(s, p);
@@ -96,12 +110,23 @@ ExactPolicy rationalize(const StochasticGame& game, const StationaryPolicy& poli
       std::size_t big = 0;
       for (std::size_t a = 0; a < in.size(); ++a) {
         if (in[a] > in[big]) big = a;
-        ex[a] = in[a] < tolerance ? Rational(0) : simplest_rational_within(in[a], tolerance);
+        if (in[a] < tolerance)
+          ex[a] = 0;
+        else if (in[a] == 1)
+          ex[a] = 1;  // the simplest rational near 1 is 1
+        else
+          ex[a] = simplest_rational_within(in[a], tolerance);
       }
-      Rational rest = 1;
-      for (std::size_t a = 0; a < in.size(); ++a)
-        if (a != big) rest -= ex[a];
-      ex[big] = rest;
+      bool others_zero = true;
+      for (std::size_t a = 0; a < in.size(); ++a) others_zero = others_zero && (a == big || sgn(ex[a]) == 0);
+      if (others_zero) {
+        ex[big] = 1;
+      } else {
+        Rational rest = 1;
+        for (std::size_t a = 0; a < in.size(); ++a)
+          if (a != big) rest -= ex[a];
+        ex[big] = rest;
+      }
     }
   return out;
 }

@@ -18,6 +18,8 @@ template <class T>
 class PolicyTable {
  public:
   explicit PolicyTable(const StochasticGame& game);  // uniform over the legal actions
+  struct Zero {};
+  PolicyTable(const StochasticGame& game, Zero);  // every probability 0, to be filled in
 
   int num_players() const { return n_; }
   StateId num_states() const { return static_cast<StateId>((first_.size() - 1) / n_); }
@@ -60,6 +62,7 @@ class StationaryPolicy : public PolicyTable<double> {
 class ExactPolicy : public PolicyTable<Rational> {
  public:
   explicit ExactPolicy(const StochasticGame& game) : PolicyTable<Rational>(game) {}
+  ExactPolicy(const StochasticGame& game, Zero z) : PolicyTable<Rational>(game, z) {}
 };
 
 // A mixed strategy written as small rationals: each probability is replaced by the simplest

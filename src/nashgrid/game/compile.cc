@@ -259,21 +259,36 @@ StochasticGame compile(const Scenario& s, const CompileLimits& limits) {
     for (int c : pos) k = k * ncells + c;
     return k;
   };
+  // States by their positions: a dense table over every placement of the robots on the
+  // cells when that is small (4 bytes an entry), else a hash map.
+  double keys = 1;
+  for (int i = 0; i < n; ++i) keys *= static_cast<double>(ncells);
+  const bool dense = keys <= 64.0 * 1024 * 1024;
+  std::vector<StateId> dense_state(dense ? static_cast<std::size_t>(keys) : 0, -1);
   std::unordered_map<std::int64_t, StateId> state_of;
-  state_of.reserve(static_cast<std::size_t>(size.states));
-  std::vector<std::vector<int>> positions;
-  positions.reserve(static_cast<std::size_t>(size.states));
+  if (!dense) state_of.reserve(static_cast<std::size_t>(size.states));
+  std::vector<int> positions;  // [state * n + robot]
+  positions.reserve(static_cast<std::size_t>(size.states) * n);
   Placements(s).for_each([&](const std::vector<int>& pos) {
     bool term = terminal(s, pos);
     StateId id = b.add_state(pos, term, term ? std::vector<std::vector<std::uint8_t>>{} : legal_sets(s, pos));
-    state_of.emplace(key_of(pos), id);
-    positions.push_back(pos);
+    if (dense)
+      dense_state[static_cast<std::size_t>(key_of(pos))] = id;
+    else
+      state_of.emplace(key_of(pos), id);
+    positions.insert(positions.end(), pos.begin(), pos.end());
   });
   auto lookup = [&](const std::vector<int>& pos) {
+    if (dense) {
+      const StateId id = dense_state[static_cast<std::size_t>(key_of(pos))];
+      if (id < 0) throw ModelError("compile: a move leads outside the state space");
+      return id;
+    }
     auto it = state_of.find(key_of(pos));
     if (it == state_of.end()) throw ModelError("compile: a move leads outside the state space");
     return it->second;
   };
+  const auto num_states = static_cast<StateId>(positions.size() / static_cast<std::size_t>(n));
   std::vector<int> start;
   for (const auto& r : s.robots) start.push_back(r.start);
   b.set_start(lookup(start));
@@ -301,15 +316,16 @@ StochasticGame compile(const Scenario& s, const CompileLimits& limits) {
     int cell;
   };
   std::vector<std::vector<Branch>> branches(n);
-  for (StateId st = 0; st < static_cast<StateId>(positions.size()); ++st) {
-    const std::vector<int>& from = positions[st];
+  std::vector<int> from(n), local(n), act(n);
+  Rational prob;  // set before every use below
+  for (StateId st = 0; st < num_states; ++st) {
+    std::copy_n(positions.begin() + static_cast<std::ptrdiff_t>(st) * n, n, from.begin());
     if (terminal(s, from)) continue;
     auto legal = legal_sets(s, from);
     int joints = 1;
     for (const auto& l : legal) joints *= static_cast<int>(l.size());
-    std::vector<int> local(n, 0);
+    std::fill(local.begin(), local.end(), 0);
     for (int j = 0; j < joints; ++j) {
-      std::vector<int> act(n);
       for (int i = 0; i < n; ++i) act[i] = legal[i][local[i]];
       const OutcomeOverride* ov = nullptr;
       for (const auto& o : s.overrides)
@@ -339,7 +355,6 @@ StochasticGame compile(const Scenario& s, const CompileLimits& limits) {
             certain = certain && branches[i].size() == 1;
             target[i] = branches[i][combo[i]].cell;
           }
-          Rational prob;
           if (!certain) {
             prob = 1;
             for (int i = 0; i < n; ++i) prob *= branches[i][combo[i]].prob;

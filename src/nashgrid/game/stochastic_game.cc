@@ -8,6 +8,17 @@
 
 namespace nashgrid {
 
+namespace {
+
+// mpq_canonicalize costs a gcd even on canonical input; integers (most rewards) and the
+// probabilities compile forms are canonical already.
+void canonicalize_if_needed(Rational& x) {
+  if (mpz_cmp_ui(x.get_den_mpz_t(), 1) == 0) return;
+  x.canonicalize();
+}
+
+}  // namespace
+
 int StochasticGame::joint_index(StateId s, std::span<const int> local) const {
   int idx = 0;
   for (int p = 0; p < num_players_; ++p) idx = idx * num_actions(s, p) + local[p];
@@ -100,7 +111,7 @@ void StochasticGameBuilder::set_player_names(std::vector<std::string> names) {
 
 StateId StochasticGameBuilder::add_state(std::span<const int> positions, bool terminal,
                                          const std::vector<std::vector<std::uint8_t>>& legal) {
-  if (current_joint_ != 0 || !pending_.empty())
+  if (current_joint_ != 0 || pending_count_ != 0)
     throw ModelError("builder: every state must be added before the first outcome");
   const int n = g_.num_players_;
   if (static_cast<int>(positions.size()) != n) throw ModelError("builder: one position per player expected");
@@ -159,24 +170,30 @@ std::uint32_t StochasticGameBuilder::intern(const Rational& prob, const std::vec
 }
 
 void StochasticGameBuilder::flush_pending() {
-  // Merge outcomes with the same next state and rewards; keep first-appearance order.
-  std::vector<Pending> merged;
-  for (auto& o : pending_) {
-    auto it = std::find_if(merged.begin(), merged.end(),
-                           [&](const Pending& m) { return m.next == o.next && m.rewards == o.rewards; });
-    if (it == merged.end())
-      merged.push_back(std::move(o));
-    else
-      it->prob += o.prob;
+  // Merge outcomes with the same next state and rewards; keep first-appearance order. The
+  // pending entries are reused from one joint action to the next (their rationals keep
+  // their storage), so a certain move costs no allocation.
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < pending_count_; ++i) {
+    Pending& o = pending_[i];
+    std::size_t m = 0;
+    while (m < kept && !(pending_[m].next == o.next && pending_[m].rewards == o.rewards)) ++m;
+    if (m == kept) {
+      if (m != i) std::swap(pending_[m], o);
+      ++kept;
+    } else {
+      pending_[m].prob += o.prob;
+    }
   }
-  for (const auto& m : merged) {
-    if (m.prob == 0) continue;
+  for (std::size_t i = 0; i < kept; ++i) {
+    const Pending& m = pending_[i];
+    if (sgn(m.prob) == 0) continue;
     g_.transitions_.push_back({m.next, intern(m.prob, m.rewards)});
   }
   if (g_.transitions_.size() > UINT32_MAX)
     throw ModelError("the game has more transitions than fit in memory limits");
   g_.transition_first_.push_back(static_cast<std::uint32_t>(g_.transitions_.size()));
-  pending_.clear();
+  pending_count_ = 0;
 }
 
 void StochasticGameBuilder::add_outcome(StateId s, int joint, StateId next, const Rational& prob,
@@ -193,33 +210,42 @@ void StochasticGameBuilder::add_outcome(StateId s, int joint, StateId next, cons
   std::uint64_t g = g_.joint_first_[s] + static_cast<std::uint64_t>(joint);
   if (g < current_joint_) throw ModelError("builder: outcomes must come in (state, joint action) order");
   if (g > current_joint_) {
-    if (pending_.empty() || g != current_joint_ + 1)
+    if (pending_count_ == 0 || g != current_joint_ + 1)
       throw ModelError("builder: a joint action before state " + g_.state_label(s) + ", joint action " +
                        std::to_string(joint) + " was given no outcome");
     flush_pending();
     ++current_joint_;
   }
-  pending_.push_back({next, prob, rewards});
+  if (pending_count_ == pending_.size()) pending_.emplace_back();
+  Pending& o = pending_[pending_count_++];
+  o.next = next;
+  o.prob = prob;
+  o.rewards.resize(rewards.size());
+  for (std::size_t p = 0; p < rewards.size(); ++p) o.rewards[p] = rewards[p];
   // Canonical form, so that exact comparison when interning sees 2/4 and 1/2 as equal.
-  pending_.back().prob.canonicalize();
-  for (auto& r : pending_.back().rewards) r.canonicalize();
+  canonicalize_if_needed(o.prob);
+  for (auto& r : o.rewards) canonicalize_if_needed(r);
 }
 
 StochasticGame StochasticGameBuilder::build() {
   if (!start_set_) throw ModelError("builder: no start state");
   if (g_.joint_first_.back() > 0) {
-    if (current_joint_ + 1 != g_.joint_first_.back() || pending_.empty())
+    if (current_joint_ + 1 != g_.joint_first_.back() || pending_count_ == 0)
       throw ModelError("builder: some joint actions were given no outcome");
     flush_pending();
   }
-  // Every joint action's probabilities sum to exactly 1.
+  // Every joint action's probabilities sum to exactly 1 (one outcome of probability 1: at once).
+  std::vector<char> kind_certain(g_.kinds_.size());
+  for (std::size_t k = 0; k < g_.kinds_.size(); ++k) kind_certain[k] = g_.kinds_[k].prob_exact == 1;
+  Rational total;
   for (StateId s = 0; s < g_.num_states(); ++s) {
     for (int j = 0; j < g_.num_joint_actions(s); ++j) {
-      Rational total = 0;
       auto ts = g_.transitions(s, j);
       if (ts.empty())
         throw ModelError("state " + g_.state_label(s) + ": joint action " + std::to_string(j) +
                          " has no outcome");
+      if (ts.size() == 1 && kind_certain[ts[0].kind]) continue;
+      total = 0;
       for (const auto& t : ts) total += g_.kinds_[t.kind].prob_exact;
       if (total != 1)
         throw ModelError("state " + g_.state_label(s) + ": the outcome probabilities of joint action " +

@@ -147,7 +147,8 @@ class StochasticGameBuilder {
 
   StochasticGame g_;
   std::uint64_t current_joint_ = 0;  // global index of the joint action being filled
-  std::vector<Pending> pending_;
+  std::vector<Pending> pending_;     // [0, pending_count_) in use; the rest kept for reuse
+  std::size_t pending_count_ = 0;
   bool start_set_ = false;
   // Kinds by a hash of their doubles; equal hashes are told apart exactly.
   std::unordered_multimap<std::uint64_t, std::uint32_t> intern_index_;

@@ -4,13 +4,16 @@
 // search) on the same games in the same run. Half the games have uniform payoffs in [0, 1),
 // half are degenerate (payoffs in {0, 1}). Each benchmark reports per-game percentiles
 // (median_us, p90_us, max_us) and, over the whole pool, how many games failed (no profile)
-// and how many returned profiles did not verify by regret (1e-9 of the payoff range).
-// NPLAYER_POOL=N (environment) sets the pool size (default 2000 games).
+// and how many returned profiles did not verify by regret (1e-9 of the payoff range); the
+// cpu_* counters are the same percentiles of this thread's CPU time per game.
+// NPLAYER_POOL=N (environment) sets the pool size (default 2000 games; the games are drawn one
+// at a time, so NPLAYER_POOL=100000 needs no more memory than 2000).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <ctime>
 
 #include "nashgrid/core/random.h"
 #include "nashgrid/equilibrium/nplayer_solver.h"
@@ -26,16 +29,29 @@ int pool_size(int fallback) {
   return e ? std::max(1, std::atoi(e)) : fallback;
 }
 
-std::vector<NormalFormGame<double>> games(const std::vector<int>& actions, int count, std::uint64_t seed) {
-  Rng rng(seed);
-  std::vector<NormalFormGame<double>> gs;
-  for (int k = 0; k < count; ++k) {
-    NormalFormGame<double> g(actions);
-    for (double& x : g.payoffs()) x = k % 2 ? static_cast<double>(rng.uniform_int(2)) : rng.uniform01();
-    gs.push_back(std::move(g));
+// The pool, drawn game after game from one generator (so a pool of 10^5 games is never held
+// in memory): game k has uniform payoffs in [0, 1) for even k, payoffs in {0, 1} for odd k.
+class GamePool {
+ public:
+  GamePool(std::vector<int> actions, int count, std::uint64_t seed)
+      : actions_(std::move(actions)), count_(count), seed_(seed) {}
+  int size() const { return count_; }
+  // Calls f(game, degenerate) for every game of the pool, in order.
+  template <class F>
+  void each(F&& f) const {
+    Rng rng(seed_);
+    NormalFormGame<double> g(actions_);
+    for (int k = 0; k < count_; ++k) {
+      for (double& x : g.payoffs()) x = k % 2 ? static_cast<double>(rng.uniform_int(2)) : rng.uniform01();
+      f(g, k % 2 == 1);
+    }
   }
-  return gs;
-}
+
+ private:
+  std::vector<int> actions_;
+  int count_;
+  std::uint64_t seed_;
+};
 
 std::vector<int> shape(const benchmark::State& st) {
   return std::vector<int>(static_cast<std::size_t>(st.range(0)), static_cast<int>(st.range(1)));
@@ -48,43 +64,66 @@ double tolerance(const NormalFormGame<double>& g) {
 
 // Times solve(g) on every game of the pool once per benchmark iteration; reports percentiles
 // of the per-game times, failures and unverified profiles.
+// This thread's CPU time in microseconds: on a shared machine the per-game wall times of a
+// loaded run are upper bounds, the CPU times what the solver itself took.
+double thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+}
+
 template <class Solve>
-void run_pool(benchmark::State& st, const std::vector<NormalFormGame<double>>& gs, Solve&& solve) {
-  std::vector<double> times;
-  long failures = 0, unverified = 0;
+void run_pool(benchmark::State& st, const GamePool& pool, Solve&& solve) {
+  std::vector<double> times, cpu;
+  long failures = 0, unverified = 0, degenerate = 0;
   for (auto _ : st) {
     times.clear();
-    failures = unverified = 0;
-    for (const auto& g : gs) {
+    cpu.clear();
+    failures = unverified = degenerate = 0;
+    pool.each([&](const NormalFormGame<double>& g, bool binary) {
+      const double c0 = thread_cpu_us();
       const auto t0 = std::chrono::steady_clock::now();
       const auto s = solve(g);
       const auto t1 = std::chrono::steady_clock::now();
+      cpu.push_back(thread_cpu_us() - c0);
       times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      degenerate += binary;
       if (s.empty())
         ++failures;
       else if (!is_nash(g, s, tolerance(g)))
         ++unverified;
-    }
+    });
   }
   std::sort(times.begin(), times.end());
-  st.counters["games"] = static_cast<double>(gs.size());
+  std::sort(cpu.begin(), cpu.end());
+  double total = 0, total_cpu = 0;
+  for (double t : times) total += t;
+  for (double t : cpu) total_cpu += t;
+  st.counters["games"] = static_cast<double>(times.size());
+  st.counters["degenerate"] = static_cast<double>(degenerate);
   st.counters["median_us"] = times[times.size() / 2];
+  st.counters["mean_us"] = total / static_cast<double>(times.size());
   st.counters["p90_us"] = times[times.size() * 9 / 10];
+  st.counters["p99_us"] = times[times.size() * 99 / 100];
   st.counters["max_us"] = times.back();
+  st.counters["cpu_median_us"] = cpu[cpu.size() / 2];
+  st.counters["cpu_mean_us"] = total_cpu / static_cast<double>(cpu.size());
+  st.counters["cpu_p99_us"] = cpu[cpu.size() * 99 / 100];
+  st.counters["cpu_max_us"] = cpu.back();
   st.counters["failures"] = static_cast<double>(failures);
   st.counters["unverified"] = static_cast<double>(unverified);
 }
 
 // The n-player solver, pure pass first (what StageSolver runs).
 void BM_NplayerSolver(benchmark::State& st) {
-  const auto gs = games(shape(st), pool_size(2000), 11);
+  const GamePool gs(shape(st), pool_size(2000), 11);
   NplayerSolver solver;
   run_pool(st, gs, [&](const NormalFormGame<double>& g) { return solver.solve(g).strategies; });
 }
 
 // The same games, a mixed equilibrium asked for (no pure pass): the simplicial path always runs.
 void BM_NplayerSolverMixed(benchmark::State& st) {
-  const auto gs = games(shape(st), pool_size(2000), 11);
+  const GamePool gs(shape(st), pool_size(2000), 11);
   NplayerSolver solver;
   NplayerOptions opt;
   opt.mixed_only = true;
@@ -94,7 +133,7 @@ void BM_NplayerSolverMixed(benchmark::State& st) {
 // The baseline: StageSolver's method before this solver (pure profiles checked one by one,
 // then the support search for the first mixed equilibrium), on the first games of the pool.
 void BM_BaselinePureThenSupportSearch(benchmark::State& st) {
-  const auto gs = games(shape(st), std::min(pool_size(2000), static_cast<int>(st.range(2))), 11);
+  const GamePool gs(shape(st), std::min(pool_size(2000), static_cast<int>(st.range(2))), 11);
   run_pool(st, gs, [&](const NormalFormGame<double>& g) {
     auto eqs = pure_equilibria(g);
     if (eqs.empty()) {

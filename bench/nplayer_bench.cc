@@ -6,6 +6,7 @@
 // (median_us, p90_us, max_us) and, over the whole pool, how many games failed (no profile)
 // and how many returned profiles did not verify by regret (1e-9 of the payoff range); the
 // cpu_* counters are the same percentiles of this thread's CPU time per game.
+// NPLAYER_DUMP=DIR writes every failed or unverified game there as .nfg.
 // NPLAYER_POOL=N (environment) sets the pool size (default 2000 games; the games are drawn one
 // at a time, so NPLAYER_POOL=100000 needs no more memory than 2000).
 #include <benchmark/benchmark.h>
@@ -14,8 +15,11 @@
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
+#include <fstream>
+#include <string>
 
 #include "nashgrid/core/random.h"
+#include "nashgrid/equilibrium/nfg_io.h"
 #include "nashgrid/equilibrium/nplayer_solver.h"
 #include "nashgrid/equilibrium/nplayer_support.h"
 #include "nashgrid/equilibrium/pure.h"
@@ -43,7 +47,7 @@ class GamePool {
     NormalFormGame<double> g(actions_);
     for (int k = 0; k < count_; ++k) {
       for (double& x : g.payoffs()) x = k % 2 ? static_cast<double>(rng.uniform_int(2)) : rng.uniform01();
-      f(g, k % 2 == 1);
+      f(g, k);
     }
   }
 
@@ -73,14 +77,15 @@ double thread_cpu_us() {
 }
 
 template <class Solve>
-void run_pool(benchmark::State& st, const GamePool& pool, Solve&& solve) {
+void run_pool(benchmark::State& st, const GamePool& pool, const std::string& label, Solve&& solve) {
   std::vector<double> times, cpu;
   long failures = 0, unverified = 0, degenerate = 0;
   for (auto _ : st) {
     times.clear();
     cpu.clear();
     failures = unverified = degenerate = 0;
-    pool.each([&](const NormalFormGame<double>& g, bool binary) {
+    pool.each([&](const NormalFormGame<double>& g, int k) {
+      const bool binary = k % 2 == 1;
       const double c0 = thread_cpu_us();
       const auto t0 = std::chrono::steady_clock::now();
       const auto s = solve(g);
@@ -88,10 +93,17 @@ void run_pool(benchmark::State& st, const GamePool& pool, Solve&& solve) {
       cpu.push_back(thread_cpu_us() - c0);
       times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
       degenerate += binary;
-      if (s.empty())
-        ++failures;
-      else if (!is_nash(g, s, tolerance(g)))
-        ++unverified;
+      const bool failed = s.empty(), bad = !failed && !is_nash(g, s, tolerance(g));
+      failures += failed;
+      unverified += bad;
+      if ((failed || bad) && std::getenv("NPLAYER_DUMP")) {
+        // NPLAYER_DUMP=DIR: every failed or unverified game as DIR/<benchmark>_<k>.nfg.
+        std::string name = label;
+        for (int p = 0; p < g.num_players(); ++p) name += (p ? "x" : "_") + std::to_string(g.num_actions(p));
+        std::ofstream(std::string(std::getenv("NPLAYER_DUMP")) + "/" + name + "_" + std::to_string(k) +
+                      ".nfg")
+            << to_nfg(g);
+      }
     });
   }
   std::sort(times.begin(), times.end());
@@ -118,7 +130,7 @@ void run_pool(benchmark::State& st, const GamePool& pool, Solve&& solve) {
 void BM_NplayerSolver(benchmark::State& st) {
   const GamePool gs(shape(st), pool_size(2000), 11);
   NplayerSolver solver;
-  run_pool(st, gs, [&](const NormalFormGame<double>& g) { return solver.solve(g).strategies; });
+  run_pool(st, gs, "solver", [&](const NormalFormGame<double>& g) { return solver.solve(g).strategies; });
 }
 
 // The same games, a mixed equilibrium asked for (no pure pass): the simplicial path always runs.
@@ -127,14 +139,14 @@ void BM_NplayerSolverMixed(benchmark::State& st) {
   NplayerSolver solver;
   NplayerOptions opt;
   opt.mixed_only = true;
-  run_pool(st, gs, [&](const NormalFormGame<double>& g) { return solver.solve(g, opt).strategies; });
+  run_pool(st, gs, "mixed", [&](const NormalFormGame<double>& g) { return solver.solve(g, opt).strategies; });
 }
 
 // The baseline: StageSolver's method before this solver (pure profiles checked one by one,
 // then the support search for the first mixed equilibrium), on the first games of the pool.
 void BM_BaselinePureThenSupportSearch(benchmark::State& st) {
   const GamePool gs(shape(st), std::min(pool_size(2000), static_cast<int>(st.range(2))), 11);
-  run_pool(st, gs, [&](const NormalFormGame<double>& g) {
+  run_pool(st, gs, "baseline", [&](const NormalFormGame<double>& g) {
     auto eqs = pure_equilibria(g);
     if (eqs.empty()) {
       SupportSearchOptions opt;

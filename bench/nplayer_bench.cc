@@ -130,7 +130,10 @@ void run_pool(benchmark::State& st, const GamePool& pool, const std::string& lab
 void BM_NplayerSolver(benchmark::State& st) {
   const GamePool gs(shape(st), pool_size(2000), 11);
   NplayerSolver solver;
-  run_pool(st, gs, "solver", [&](const NormalFormGame<double>& g) { return solver.solve(g).strategies; });
+  run_pool(st, gs, "solver", [&](const NormalFormGame<double>& g) {
+    auto r = solver.solve(g);
+    return r.found ? r.strategies : StrategyProfile<double>{};  // found = false: a failure
+  });
 }
 
 // The same games, a mixed equilibrium asked for (no pure pass): the simplicial path always runs.
@@ -139,7 +142,10 @@ void BM_NplayerSolverMixed(benchmark::State& st) {
   NplayerSolver solver;
   NplayerOptions opt;
   opt.mixed_only = true;
-  run_pool(st, gs, "mixed", [&](const NormalFormGame<double>& g) { return solver.solve(g, opt).strategies; });
+  run_pool(st, gs, "mixed", [&](const NormalFormGame<double>& g) {
+    auto r = solver.solve(g, opt);
+    return r.found ? r.strategies : StrategyProfile<double>{};
+  });
 }
 
 // The baseline: StageSolver's method before this solver (pure profiles checked one by one,

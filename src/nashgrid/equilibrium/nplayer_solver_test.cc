@@ -166,6 +166,31 @@ TEST(NplayerSolver, GameWhoseFirstRestartsStallIsSolved) {
   EXPECT_LE(exact_max_regret(g, r.strategies), 1e-9 * range_of(g));
 }
 
+// Disabled: the open failure of issue 11's 10^5-game count (docs/performance.md, "n-player
+// stage games"). Game 59538 of the 6x6x6 pool (seed 11, uniform payoffs), a mixed
+// equilibrium asked for: every restart sequence spends its pivots (2 M in all, ~10 s) at
+// regret ~3e-5 and the solver returns found = false. The game has pure equilibria (the pure
+// pass, as StageSolver runs it, returns one) and the support search finds mixed ones at once.
+TEST(NplayerSolver, DISABLED_MixedEquilibriumOfThe6x6x6FailureGame) {
+  const auto g = to_double(
+      read_nfg(std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/nplayer_6x6x6_mixed_failure.nfg"));
+  NplayerSolver solver;
+  NplayerOptions opt;
+  opt.mixed_only = true;
+  const auto r = solver.solve(g, opt);
+  ASSERT_TRUE(r.found) << r.max_regret;
+  EXPECT_TRUE(is_nash(g, r.strategies, 1e-9 * range_of(g))) << r.max_regret;
+  EXPECT_LE(exact_max_regret(g, r.strategies), 1e-9 * range_of(g));
+  for (const auto& s : r.strategies) {
+    double sum = 0;
+    for (double x : s) {
+      EXPECT_GE(x, 0);
+      sum += x;
+    }
+    EXPECT_NEAR(sum, 1, 1e-12);
+  }
+}
+
 TEST(NplayerSolver, TrivialShapes) {
   NplayerSolver solver;
   NormalFormGame<double> one({1, 1, 1});

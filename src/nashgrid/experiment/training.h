@@ -141,7 +141,7 @@ class TrainingRun {
   // Restores a checkpoint() of a run with the same game and config; throws InputError
   // naming `source` otherwise.
   void restore(const std::string& text, const std::string& source);
-  // Final metrics and NashConv; call once done().
+  // Final metrics and NashConv; call once done(). Moves the records out: the run is over.
   TrainingResult finish();
 
   const Learner& learner() const { return *learner_; }
@@ -156,7 +156,10 @@ class TrainingRun {
  private:
   void play_step();
   CheckpointRecord measure();
-  std::uint64_t fingerprint() const;
+  // What a checkpoint must match to be resumed, as key=value words: every option of the run,
+  // the game's sizes and discount, and hashes of its transition law (states, legal moves,
+  // successors, exact probabilities) and of its rewards (exact), so a mismatch is named.
+  std::vector<std::string> identity() const;
 
   const StochasticGame* game_;
   TrainingConfig config_;

@@ -12,6 +12,7 @@
 //   bench_nplayer_gambit_compare GAMBIT_BIN_DIR NASHGRID_BINARY GAMES_PER_SIZE [TIMEOUT_S] [WORK_DIR]
 // GAMBIT_BIN_DIR holds gambit-gnm and gambit-simpdiv (docs/performance.md says how we built them).
 #include <fmt/format.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
@@ -23,8 +24,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <sys/wait.h>
 
 #include "nashgrid/core/random.h"
 #include "nashgrid/equilibrium/nfg_io.h"
@@ -38,7 +37,7 @@ struct Tally {
   std::vector<double> us;
   long failures = 0, unverified9 = 0, unverified6 = 0, timeouts = 0;
   long failures_degenerate = 0;  // of the failures, on games with payoffs in {0, 1}
-  double worst_regret = 0;  // relative to the payoff range, over the returned profiles
+  double worst_regret = 0;       // relative to the payoff range, over the returned profiles
 };
 
 double range_of(const NormalFormGame<double>& g) {
@@ -112,13 +111,19 @@ void print(const std::string& size, const std::string& method, Tally& t) {
   double total = 0;
   for (double x : t.us) total += x;
   auto fmt_us = [](double us) {
-    return us >= 1e6 ? fmt::format("{:.2f} s", us / 1e6)
-                     : us >= 1e3 ? fmt::format("{:.2f} ms", us / 1e3) : fmt::format("{:.1f} us", us);
+    return us >= 1e6   ? fmt::format("{:.2f} s", us / 1e6)
+           : us >= 1e3 ? fmt::format("{:.2f} ms", us / 1e3)
+                       : fmt::format("{:.1f} us", us);
   };
-  std::fputs(fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} ({} degenerate, {} timeouts) | {} | {} | {:.1e} |\n", size, method,
-             t.us.size(), fmt_us(t.us[t.us.size() / 2]), fmt_us(total / static_cast<double>(t.us.size())),
-             fmt_us(t.us[t.us.size() * 9 / 10]), fmt_us(t.us.back()), fmt_us(total), t.failures, t.failures_degenerate, t.timeouts,
-             t.unverified9, t.unverified6, t.worst_regret).c_str(), stdout);
+  std::fputs(
+      fmt::format(
+          "| {} | {} | {} | {} | {} | {} | {} | {} | {} ({} degenerate, {} timeouts) | {} | {} | {:.1e} |\n",
+          size, method, t.us.size(), fmt_us(t.us[t.us.size() / 2]),
+          fmt_us(total / static_cast<double>(t.us.size())), fmt_us(t.us[t.us.size() * 9 / 10]),
+          fmt_us(t.us.back()), fmt_us(total), t.failures, t.failures_degenerate, t.timeouts, t.unverified9,
+          t.unverified6, t.worst_regret)
+          .c_str(),
+      stdout);
   std::fflush(stdout);
 }
 
@@ -128,8 +133,8 @@ void print(const std::string& size, const std::string& method, Tally& t) {
 int main(int argc, char** argv) {
   using namespace nashgrid;
   if (argc < 4) {
-    std::fprintf(stderr,
-                 "usage: %s GAMBIT_BIN_DIR NASHGRID_BINARY GAMES_PER_SIZE [TIMEOUT_S] [WORK_DIR]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s GAMBIT_BIN_DIR NASHGRID_BINARY GAMES_PER_SIZE [TIMEOUT_S] [WORK_DIR]\n",
+                 argv[0]);
     return 2;
   }
   const std::string gambit = argv[1], nashgrid_bin = argv[2];
@@ -168,14 +173,14 @@ int main(int argc, char** argv) {
         opt.mixed_only = mixed;
         const auto t0 = std::chrono::steady_clock::now();
         const auto r = solver.solve(g, opt);
-        const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
-        Tally& t = tallies[mixed ? "NplayerSolver, mixed asked for (in process)" : "NplayerSolver (in process)"];
+        const double us =
+            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+        Tally& t =
+            tallies[mixed ? "NplayerSolver, mixed asked for (in process)" : "NplayerSolver (in process)"];
         t.us.push_back(us);
         check(t, g, exact, r.found ? r.strategies : std::vector<std::vector<double>>{}, k % 2 == 1);
       }
-      {
-        std::ofstream(file) << to_nfg(g);
-      }
+      { std::ofstream(file) << to_nfg(g); }
       for (const auto& [name, command] : commands) {
         const Run r = run(command + " 2>/dev/null");
         Tally& t = tallies[name];

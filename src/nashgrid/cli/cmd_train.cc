@@ -11,6 +11,7 @@
 #include "nashgrid/core/error.h"
 #include "nashgrid/core/interrupt.h"
 #include "nashgrid/experiment/batch.h"
+#include "nashgrid/experiment/checkpoint_files.h"
 #include "nashgrid/experiment/episode_log.h"
 #include "nashgrid/experiment/progress.h"
 #include "nashgrid/experiment/result_files.h"
@@ -26,8 +27,6 @@ struct TrainArgs {
   std::int64_t record = 0;
   std::string record_file;
 };
-
-constexpr const char* kCheckpointFile = "checkpoint.ckpt";
 
 void run_train(const TrainArgs& a) {
   const StochasticGame game = compile_from_args(a.scenario);
@@ -62,13 +61,8 @@ void run_train(const TrainArgs& a) {
   // step). Installed before the restore: reading a checkpoint of a long run takes seconds, and
   // a SIGINT sent meanwhile to a background run (where the shell ignores it) was lost.
   install_interrupt_handlers();
-  if (!a.resume.empty()) {
-    std::filesystem::path ck = std::filesystem::path(a.resume) / kCheckpointFile;
-    if (!std::filesystem::exists(ck))
-      throw InputError({ck.string(), 0, 0, "--resume"},
-                       "no checkpoint here (was the run started with --checkpoint-every?)");
-    run.restore(read_file(ck), ck.string());
-  }
+  CheckpointFiles checkpoint(out);
+  if (!a.resume.empty()) checkpoint.restore(run);
   const std::int64_t total = config.steps > 0 ? config.steps : config.episodes;
   ProgressBar bar("train " + a.learning.algo, total, !a.learning.quiet && ProgressBar::stderr_is_terminal());
   if (config.steps > 0) bar.add(run.steps_done());
@@ -79,8 +73,8 @@ void run_train(const TrainArgs& a) {
       std::string msg = std::string(sig == SIGINT ? "interrupted (SIGINT)" : "terminated (SIGTERM)") +
                         " after " + std::to_string(run.steps_done()) + " steps";
       if (!out.empty()) {
-        write_file_atomically(out / kCheckpointFile, run.checkpoint());
-        msg += "; checkpoint written to " + (out / kCheckpointFile).string() +
+        checkpoint.save(run);
+        msg += "; checkpoint written to " + checkpoint.state_path().string() +
                "; continue with the same command and --resume " + out.string();
       } else {
         msg += "; nothing saved (give --out DIR to keep a checkpoint on interruption)";
@@ -92,15 +86,13 @@ void run_train(const TrainArgs& a) {
     std::int64_t step = every > 0 ? every - run.steps_done() % every : chunk;
     std::int64_t n = run.advance(std::min<std::int64_t>(step, 1 << 14));
     if (config.steps > 0) bar.add(n);
-    if (every > 0 && run.steps_done() % every == 0 && !run.done())
-      write_file_atomically(out / kCheckpointFile, run.checkpoint());
+    if (every > 0 && run.steps_done() % every == 0 && !run.done()) checkpoint.save(run);
   }
   bar.finish();
   TrainingResult result = run.finish();
   if (!out.empty()) {
     write_training_outputs(out, game, result, a.scenario.scenario);
-    std::error_code ec;
-    std::filesystem::remove(out / kCheckpointFile, ec);  // the run is complete
+    checkpoint.remove();  // the run is complete
   }
   if (a.record > 0) {
     std::filesystem::path file =

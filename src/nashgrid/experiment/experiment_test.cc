@@ -3,12 +3,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "nashgrid/analysis/test_games.h"
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
 #include "nashgrid/core/random.h"
 #include "nashgrid/experiment/batch.h"
+#include "nashgrid/experiment/checkpoint_files.h"
 #include "nashgrid/experiment/experiments.h"
 #include "nashgrid/experiment/result_files.h"
 #include "nashgrid/experiment/statistics.h"
@@ -190,6 +192,72 @@ TEST(Training, ResumedRunEndsWithIdenticalFiles) {
   TrainingRun b(g, c, &exact);
   EXPECT_THROW(b.restore(a.checkpoint(), "other.ckpt"), InputError);
   EXPECT_THROW(b.restore("garbage", "bad.ckpt"), InputError);
+}
+
+// Checkpoints saved in two files (experiment/checkpoint_files.h): the state replaced at every
+// save, the records appended. A run saved several times, killed after the history of one more
+// save was appended but before its state replaced the old one, resumes from the last state
+// and ends with the files of the uninterrupted run; the history is then rewritten to match.
+TEST(Training, CheckpointFilesAppendTheHistoryAndResumeExactly) {
+  auto g = test_games::corridor_game(3, 3, Rational(9, 10));
+  auto exact = exact_reference(g, {});
+  auto c = small_config(Algorithm::kNashQ, 6000, 0.7);
+  c.seed = 9;
+  c.metrics_every = 250;
+  const std::string whole = all_outputs(g, train(g, c, &exact));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("nashgrid-ckfiles-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  // Three saves, then a fourth that dies between its two writes: its chunk is appended to the
+  // history, its state never replaces the third's.
+  const auto three_saves_and_a_chunk = [&](bool bogus) {
+    TrainingRun run(g, c, &exact);
+    CheckpointFiles files(dir);
+    for (int i = 0; i < 3; ++i) {
+      run.advance(900);
+      files.save(run);
+    }
+    const std::size_t e3 = run.episodes_recorded(), r3 = run.metric_records();
+    const auto before = std::filesystem::file_size(dir / "checkpoint.history");
+    run.advance(900);
+    std::ofstream(dir / "checkpoint.history", std::ios::app | std::ios::binary)
+        << run.history_since(bogus ? e3 / 2 : e3, r3);
+    EXPECT_GT(std::filesystem::file_size(dir / "checkpoint.history"), before);
+  };
+  // Records past the state's are dropped, even a chunk that does not follow on.
+  three_saves_and_a_chunk(true);
+  {
+    TrainingRun run(g, c, &exact);
+    CheckpointFiles files(dir);
+    files.restore(run);
+    EXPECT_EQ(run.steps_done(), 2700);
+  }
+  // A history that lost records the state counts on is refused, naming the file.
+  three_saves_and_a_chunk(false);
+  const std::string full = read_file(dir / "checkpoint.history");
+  std::ofstream(dir / "checkpoint.history", std::ios::binary | std::ios::trunc)
+      << full.substr(0, full.size() / 3);
+  {
+    TrainingRun run(g, c, &exact);
+    CheckpointFiles files(dir);
+    EXPECT_THROW(files.restore(run), InputError);
+  }
+  three_saves_and_a_chunk(false);
+  TrainingRun run(g, c, &exact);
+  CheckpointFiles files(dir);
+  files.restore(run);
+  EXPECT_EQ(run.steps_done(), 2700);
+  EXPECT_EQ(read_file(dir / "checkpoint.history"), run.history_since(0, 0));  // the extra chunk is gone
+  while (!run.done()) {
+    run.advance(700);
+    if (!run.done()) files.save(run);
+  }
+  EXPECT_EQ(all_outputs(g, run.finish()), whole);
+  files.remove();
+  EXPECT_FALSE(std::filesystem::exists(dir / "checkpoint.ckpt"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "checkpoint.history"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Experiments, PathLengthSummarisesEverySetting) {

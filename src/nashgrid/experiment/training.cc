@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -23,7 +24,7 @@ std::string hex(double v) {
   std::snprintf(buf, sizeof buf, "%a", v);
   return buf;
 }
-constexpr const char* kMagic = "nashgrid-training-checkpoint-v4";
+constexpr const char* kMagic = "nashgrid-training-checkpoint-v5";
 constexpr std::string_view kMagicPrefix = "#nashgrid-training-checkpoint-";
 
 // FNV-1a, 64 bits: enough to tell two games apart (not a defence against forgery).
@@ -401,7 +402,7 @@ std::string identity_difference(const std::vector<std::string>& was, const std::
 }
 }  // namespace
 
-std::string TrainingRun::checkpoint() const {
+std::string TrainingRun::checkpoint_state() const {
   StateWriter w;
   w.tag(kMagic);
   w.tag("identity");
@@ -418,18 +419,35 @@ std::string TrainingRun::checkpoint() const {
   w.f64s(discounted_);
   w.tag("rng");
   for (auto x : rng_.state()) w.u64(x);
-  w.tag("episodes");
+  w.tag("records");  // how many records of the history belong to this state
   w.u64(episodes_.size());
-  for (const auto& e : episodes_) {
+  w.u64(checkpoints_.size());
+  w.tag("learner");
+  learner_->save(w);
+  w.tag("end");
+  return w.text();
+}
+
+std::string TrainingRun::history_since(std::size_t episodes_from, std::size_t records_from) const {
+  StateWriter w;
+  const std::size_t n = returns_.size();
+  episodes_from = std::min(episodes_from, episodes_.size());
+  records_from = std::min(records_from, checkpoints_.size());
+  w.tag("chunk");
+  w.u64(episodes_from);
+  w.u64(episodes_.size() - episodes_from);
+  w.u64(records_from);
+  w.u64(checkpoints_.size() - records_from);
+  for (std::size_t i = episodes_from; i < episodes_.size(); ++i) {
+    const auto& e = episodes_[i];
     w.i64(e.episode);
     w.i64(e.length);
     w.u64(e.truncated ? 1 : 0);
+    for (std::size_t p = 0; p < n; ++p) w.f64(episode_returns_[i * n + p]);
+    for (std::size_t p = 0; p < n; ++p) w.f64(episode_discounted_[i * n + p]);
   }
-  w.f64s(episode_returns_);
-  w.f64s(episode_discounted_);
-  w.tag("checkpoints");
-  w.u64(checkpoints_.size());
-  for (const auto& c : checkpoints_) {
+  for (std::size_t i = records_from; i < checkpoints_.size(); ++i) {
+    const auto& c = checkpoints_[i];
     w.i64(c.step);
     w.i64(c.episodes);
     w.f64s(c.avg_q_start);
@@ -440,11 +458,10 @@ std::string TrainingRun::checkpoint() const {
     w.f64(c.sup_norm_nearest);
     w.i64(c.equilibrium_match_any);
   }
-  w.tag("learner");
-  learner_->save(w);
-  w.tag("end");
   return w.text();
 }
+
+std::string TrainingRun::checkpoint() const { return checkpoint_state() + history_since(0, 0); }
 
 void TrainingRun::restore(const std::string& text, const std::string& source) {
   {
@@ -484,39 +501,60 @@ void TrainingRun::restore(const std::string& text, const std::string& source) {
   std::array<std::uint64_t, 4> st;
   for (auto& x : st) x = r.u64();
   rng_.set_state(st);
-  r.tag("episodes");
-  auto count = [&](std::uint64_t k) {
-    if (k > text.size())
-      throw InputError({source, 0, 0, ""}, "checkpoint is damaged: impossible record count");
-    return k;
-  };
-  episodes_.resize(count(r.u64()));
-  for (auto& e : episodes_) {
-    e.episode = r.i64();
-    e.length = r.i64();
-    e.truncated = r.u64() != 0;
-  }
-  episode_returns_ = r.f64s();
-  episode_discounted_ = r.f64s();
-  if (episode_returns_.size() != episodes_.size() * returns_.size() ||
-      episode_discounted_.size() != episode_returns_.size())
-    throw InputError({source, 0, 0, "episodes"}, "checkpoint is damaged: returns do not match the episodes");
-  r.tag("checkpoints");
-  checkpoints_.resize(count(r.u64()));
-  for (auto& c : checkpoints_) {
-    c.step = r.i64();
-    c.episodes = r.i64();
-    c.avg_q_start = r.f64s();
-    c.avg_q_visited = r.f64s();
-    c.visited_entries = r.u64();
-    c.sup_norm = r.f64();
-    c.equilibrium_match = static_cast<int>(r.i64());
-    c.sup_norm_nearest = r.f64();
-    c.equilibrium_match_any = static_cast<int>(r.i64());
-  }
+  r.tag("records");
+  const std::uint64_t want_episodes = r.u64(), want_records = r.u64();
+  if (want_episodes > text.size() || want_records > text.size())
+    throw InputError({source, 0, 0, "records"}, "checkpoint is damaged: impossible record count");
   r.tag("learner");
   learner_->load(r);
   r.tag("end");
+  // The history: chunks appended one after the other; records past the state's counts (a
+  // chunk appended by a save that was killed before the state was replaced) are dropped.
+  const std::size_t n = returns_.size();
+  episodes_.clear();
+  episode_returns_.clear();
+  episode_discounted_.clear();
+  checkpoints_.clear();
+  while (!r.at_end() && (episodes_.size() < want_episodes || checkpoints_.size() < want_records)) {
+    r.tag("chunk");
+    const std::uint64_t e0 = r.u64(), ne = r.u64(), c0 = r.u64(), nc = r.u64();
+    if (e0 != episodes_.size() || c0 != checkpoints_.size() || ne > text.size() || nc > text.size())
+      throw InputError({source, 0, 0, "chunk"}, "checkpoint history is damaged: records out of order");
+    for (std::uint64_t i = 0; i < ne; ++i) {
+      EpisodeRecord e;
+      e.episode = r.i64();
+      e.length = r.i64();
+      e.truncated = r.u64() != 0;
+      const bool keep = episodes_.size() < want_episodes;
+      std::array<double, 64> buf{};
+      if (n > buf.size()) throw InputError({source, 0, 0, "chunk"}, "checkpoint history: too many players");
+      for (std::size_t p = 0; p < 2 * n; ++p) buf[p] = r.f64();
+      if (!keep) continue;
+      episodes_.push_back(e);
+      episode_returns_.insert(episode_returns_.end(), buf.begin(),
+                              buf.begin() + static_cast<std::ptrdiff_t>(n));
+      episode_discounted_.insert(episode_discounted_.end(), buf.begin() + static_cast<std::ptrdiff_t>(n),
+                                 buf.begin() + static_cast<std::ptrdiff_t>(2 * n));
+    }
+    for (std::uint64_t i = 0; i < nc; ++i) {
+      CheckpointRecord c;
+      c.step = r.i64();
+      c.episodes = r.i64();
+      c.avg_q_start = r.f64s();
+      c.avg_q_visited = r.f64s();
+      c.visited_entries = r.u64();
+      c.sup_norm = r.f64();
+      c.equilibrium_match = static_cast<int>(r.i64());
+      c.sup_norm_nearest = r.f64();
+      c.equilibrium_match_any = static_cast<int>(r.i64());
+      if (checkpoints_.size() < want_records) checkpoints_.push_back(std::move(c));
+    }
+  }
+  if (episodes_.size() != want_episodes || checkpoints_.size() != want_records)
+    throw InputError({source, 0, 0, "records"},
+                     "checkpoint history is incomplete: " + std::to_string(episodes_.size()) + " of " +
+                         std::to_string(want_episodes) + " episodes, " + std::to_string(checkpoints_.size()) +
+                         " of " + std::to_string(want_records) + " metric records");
 }
 
 TrainingResult train(const StochasticGame& game, const TrainingConfig& config, const ExactReference* exact,

@@ -136,10 +136,19 @@ class TrainingRun {
   std::int64_t steps_done() const { return total_steps_; }
   // Plays at most max_steps steps (fewer when the run ends); returns how many.
   std::int64_t advance(std::int64_t max_steps);
-  // The complete state of the run (learner, simulation, Rng, records) as text.
+  // The complete state of the run (learner, simulation, Rng, records) as text:
+  // checkpoint_state() + history_since(0, 0).
   std::string checkpoint() const;
-  // Restores a checkpoint() of a run with the same game and config; throws InputError
-  // naming `source` otherwise.
+  // A checkpoint in two parts, so that saving often stays cheap (experiment/checkpoint_files.h):
+  // the state without the records (its size does not grow with the run), and the records
+  // (episodes and metric rows) from the given indices on, as a chunk to append to the
+  // earlier ones.
+  std::string checkpoint_state() const;
+  std::string history_since(std::size_t episodes_from, std::size_t records_from) const;
+  std::size_t episodes_recorded() const { return episodes_.size(); }
+  std::size_t metric_records() const { return checkpoints_.size(); }
+  // Restores a checkpoint (the state followed by its history chunks) of a run with the same
+  // game and config; throws InputError naming `source` otherwise.
   void restore(const std::string& text, const std::string& source);
   // Final metrics and NashConv; call once done(). Moves the records out: the run is over.
   TrainingResult finish();

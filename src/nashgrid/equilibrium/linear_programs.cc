@@ -1,5 +1,9 @@
 #include "nashgrid/equilibrium/linear_programs.h"
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <ClpSimplex.hpp>
 #include <ClpSolve.hpp>
 #include <algorithm>
@@ -13,6 +17,30 @@ namespace nashgrid {
 namespace {
 
 constexpr double kInf = 1e300;  // CLP treats |bound| >= 1e30 as infinite
+
+// CLP builds a factorization of ~400 KB (blocks of 80-160 KB) for every program and frees it
+// at the end; with glibc's defaults each such block was mapped and unmapped, or the heap grown
+// and trimmed, per program: CE-Q learning spent 70% of its time in the kernel and in sysmalloc
+// (3.5 page faults per step). On the first program, blocks up to 4 MiB are set to come from
+// the heap and up to 16 MiB of free heap to be kept (process-wide; allocation only: no result
+// changes), so a program reuses the last one's pages.
+void keep_clp_blocks_in_heap() {
+#if defined(__GLIBC__)
+  static const bool done = [] {
+    mallopt(M_MMAP_THRESHOLD, 4 << 20);
+    mallopt(M_TRIM_THRESHOLD, 16 << 20);
+    return true;
+  }();
+  (void)done;
+#endif
+}
+
+// Never solved nor loaded: only copied from.
+const ClpSimplex& pristine_clp_model() {
+  thread_local const ClpSimplex model;
+  return model;
+}
+thread_local bool new_clp_models = false;  // detail::use_new_clp_models
 
 // min c^T z subject to row_lo <= M z <= row_hi, col_lo <= z <= col_hi; M dense row-major.
 struct Lp {
@@ -57,9 +85,18 @@ struct Lp {
       }
       start.push_back(static_cast<CoinBigIndex>(index.size()));
     }
+    keep_clp_blocks_in_heap();
     std::optional<std::vector<double>> feasible;
     for (int attempt = 0; attempt < 8; ++attempt) {
-      ClpSimplex model;
+      // A copy of an untouched model: the same start as a new ClpSimplex (a randomized test
+      // checks the solutions bit for bit), without building CLP's message tables again for
+      // every program (with the allocations, a quarter of a CE-Q step).
+      std::optional<ClpSimplex> made;
+      if (new_clp_models)
+        made.emplace();
+      else
+        made.emplace(pristine_clp_model());
+      ClpSimplex& model = *made;
       model.setLogLevel(0);
       // Tighter than CLP's default 1e-7, so that the clipped and renormalized solution still
       // passes the regret check at 1e-7 of the payoff range (payoffs are scaled to range 1).
@@ -155,6 +192,14 @@ struct Profiles {
   }
   int action(std::size_t k, int p) const { return static_cast<int>((k / stride[p]) % g.num_actions(p)); }
   std::size_t with(std::size_t k, int p, int b) const { return k + (b - action(k, p)) * stride[p]; }
+  // Calls f(q) for every profile q in which player p plays a, in increasing order of q (the
+  // order of a loop over all profiles that skips the others, without a division per profile).
+  template <class F>
+  void for_each_with(int p, int a, F&& f) const {
+    const std::size_t s = stride[p], period = s * static_cast<std::size_t>(g.num_actions(p));
+    for (std::size_t base = static_cast<std::size_t>(a) * s; base < g.num_profiles(); base += period)
+      for (std::size_t q = base; q < base + s; ++q) f(q);
+  }
 };
 
 double payoff_scale(const NormalFormGame<double>& g) {
@@ -233,8 +278,11 @@ std::vector<double> correlated(const NormalFormGame<double>& g, CeObjective obj,
         for (int b = 0; b < na; ++b) {
           if (a == b) continue;  // sum_{q: q_p = a} pi(q) (u_p(b, q_-p) - u_p(q)) <= 0
           double* row = lp.add_row(-kInf, 0.0);
-          for (std::size_t q = 0; q < k; ++q)
-            if (pr.action(q, p) == a) row[q] = (g.payoff(pr.with(q, p, b), p) - g.payoff(q, p)) / scale;
+          const std::size_t to_b = static_cast<std::size_t>(b) * pr.stride[p];
+          const std::size_t from_a = static_cast<std::size_t>(a) * pr.stride[p];
+          pr.for_each_with(p, a, [&](std::size_t q) {
+            row[q] = (g.payoff(q - from_a + to_b, p) - g.payoff(q, p)) / scale;
+          });
         }
     }
     if (t >= 0) {  // t <= sum_q pi(q) u_p(q)
@@ -260,6 +308,10 @@ std::vector<double> correlated(const NormalFormGame<double>& g, CeObjective obj,
 }
 
 }  // namespace
+
+namespace detail {
+void use_new_clp_models(bool on) { new_clp_models = on; }
+}  // namespace detail
 
 ZeroSumSolution solve_zero_sum(const NormalFormGame<double>& g) {
   check_finite(g, "solve_zero_sum");
@@ -376,9 +428,13 @@ double correlated_regret(const NormalFormGame<double>& g, const std::vector<doub
   for (int p = 0; p < g.num_players(); ++p)
     for (int a = 0; a < g.num_actions(p); ++a)
       for (int b = 0; b < g.num_actions(p); ++b) {
+        // The profiles with p at a in increasing order: the same sum, term by term, as a loop
+        // over every profile that skips the others.
+        const std::size_t to_b = static_cast<std::size_t>(b) * pr.stride[p];
+        const std::size_t from_a = static_cast<std::size_t>(a) * pr.stride[p];
         double gain = 0;
-        for (std::size_t q = 0; q < g.num_profiles(); ++q)
-          if (pr.action(q, p) == a) gain += d[q] * (g.payoff(pr.with(q, p, b), p) - g.payoff(q, p));
+        pr.for_each_with(
+            p, a, [&](std::size_t q) { gain += d[q] * (g.payoff(q - from_a + to_b, p) - g.payoff(q, p)); });
         worst = std::max(worst, gain);
       }
   return worst;

@@ -26,7 +26,8 @@ const StochasticGame& paper1() {
 // mode 0: no saves; 1: CheckpointFiles (state + appended history); 2: the whole run each time.
 void run(benchmark::State& st, int mode) {
   const std::int64_t every = st.range(0), steps = 500000;
-  const auto dir = std::filesystem::temp_directory_path() / ("nashgrid-ckpt-bench-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("nashgrid-ckpt-bench-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::size_t bytes = 0;
   for (auto _ : st) {
@@ -41,7 +42,8 @@ void run(benchmark::State& st, int mode) {
       if (r.done() || mode == 0) continue;
       if (mode == 1) {
         files.save(r);
-        bytes = std::filesystem::file_size(files.state_path()) + std::filesystem::file_size(dir / "checkpoint.history");
+        bytes = std::filesystem::file_size(files.state_path()) +
+                std::filesystem::file_size(dir / "checkpoint.history");
       } else {
         const std::string all = r.checkpoint();
         write_file_atomically(dir / "whole.ckpt", all);
@@ -60,7 +62,12 @@ void BM_TrainPaper1Checkpoints(benchmark::State& st) { run(st, 1); }
 void BM_TrainPaper1WholeRunCheckpoints(benchmark::State& st) { run(st, 2); }
 
 BENCHMARK(BM_TrainPaper1NoCheckpoints)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-BENCHMARK(BM_TrainPaper1Checkpoints)->Arg(100000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_TrainPaper1Checkpoints)
+    ->Arg(100000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(3);
 BENCHMARK(BM_TrainPaper1WholeRunCheckpoints)
     ->Arg(100000)
     ->Arg(10000)

@@ -12,6 +12,7 @@
 #include "nashgrid/analysis/certificate.h"
 #include "nashgrid/analysis/equilibrium_search.h"
 #include "nashgrid/analysis/nash_value_iteration.h"
+#include "nashgrid/analysis/test_games.h"
 #include "nashgrid/core/random.h"
 #include "nashgrid/game/compile.h"
 #include "nashgrid/scenario/loader.h"
@@ -24,39 +25,6 @@ using Order = NashValueIterationOptions::Order;
 StochasticGame room(int size) {
   return compile(load_scenario(std::string(NASHGRID_SOURCE_DIR) + "/tests/data/scenarios/room-" +
                                std::to_string(size) + "x" + std::to_string(size) + ".yaml"));
-}
-
-// As in random_games_test.cc: states 0..k-1 play on, k is terminal; one or two outcomes per
-// joint action with probabilities in quarters, random next states, integer rewards in [-2, 5].
-StochasticGame random_game(Rng& rng) {
-  const int k = 2 + static_cast<int>(rng.uniform_int(4));
-  std::vector<std::string> labels;
-  for (int c = 0; c <= k; ++c) labels.push_back("c" + std::to_string(c));
-  StochasticGameBuilder b(2, {"a", "b", "c"}, labels, Rational(9, 10));
-  std::vector<int> na1, na2;
-  for (int s = 0; s <= k; ++s) {
-    int pos[2] = {s, s};
-    int n1 = 2 + static_cast<int>(rng.uniform_int(2)), n2 = 2 + static_cast<int>(rng.uniform_int(2));
-    std::vector<std::uint8_t> a1, a2;
-    for (int a = 0; a < n1; ++a) a1.push_back(static_cast<std::uint8_t>(a));
-    for (int a = 0; a < n2; ++a) a2.push_back(static_cast<std::uint8_t>(a));
-    b.add_state(pos, s == k, {a1, a2});
-    na1.push_back(n1);
-    na2.push_back(n2);
-  }
-  b.set_start(0);
-  auto reward = [&] { return Rational(static_cast<long>(rng.uniform_int(8)) - 2); };
-  for (int s = 0; s < k; ++s)
-    for (int j = 0; j < na1[s] * na2[s]; ++j) {
-      int split = 1 + static_cast<int>(rng.uniform_int(3));
-      if (rng.uniform_int(2) == 0) split = 4;
-      b.add_outcome(s, j, static_cast<StateId>(rng.uniform_int(k + 1)), Rational(split, 4),
-                    {reward(), reward()});
-      if (split < 4)
-        b.add_outcome(s, j, static_cast<StateId>(rng.uniform_int(k + 1)), Rational(4 - split, 4),
-                      {reward(), reward()});
-    }
-  return b.build();
 }
 
 struct Compared {
@@ -139,7 +107,7 @@ TEST(LevelSweeps, MostlyTheSameFixedPointAsStateOrderOnRandomGames) {
   Rng rng(20261221);
   int both = 0, same = 0;
   for (int i = 0; i < 40; ++i) {
-    auto g = random_game(rng);
+    auto g = test_games::random_game(rng);
     Compared c = compare_orders(g);
     both += c.both;
     same += c.same;

@@ -10,45 +10,13 @@
 #include "nashgrid/analysis/equilibrium_search.h"
 #include "nashgrid/analysis/nash_value_iteration.h"
 #include "nashgrid/analysis/policy_evaluation.h"
+#include "nashgrid/analysis/test_games.h"
 #include "nashgrid/core/random.h"
 #include "nashgrid/game/compile.h"
 #include "nashgrid/scenario/loader.h"
 
 namespace nashgrid {
 namespace {
-
-// States 0..k-1 play on, state k is terminal. Each joint action has one or two outcomes with
-// probabilities in quarters, random next states and integer rewards in [-2, 5].
-StochasticGame random_game(Rng& rng) {
-  const int k = 2 + static_cast<int>(rng.uniform_int(4));
-  std::vector<std::string> labels;
-  for (int c = 0; c <= k; ++c) labels.push_back("c" + std::to_string(c));
-  StochasticGameBuilder b(2, {"a", "b", "c"}, labels, Rational(9, 10));
-  std::vector<int> na1, na2;
-  for (int s = 0; s <= k; ++s) {
-    int pos[2] = {s, s};
-    int n1 = 2 + static_cast<int>(rng.uniform_int(2)), n2 = 2 + static_cast<int>(rng.uniform_int(2));
-    std::vector<std::uint8_t> a1, a2;
-    for (int a = 0; a < n1; ++a) a1.push_back(static_cast<std::uint8_t>(a));
-    for (int a = 0; a < n2; ++a) a2.push_back(static_cast<std::uint8_t>(a));
-    b.add_state(pos, s == k, {a1, a2});
-    na1.push_back(n1);
-    na2.push_back(n2);
-  }
-  b.set_start(0);
-  auto reward = [&] { return Rational(static_cast<long>(rng.uniform_int(8)) - 2); };
-  for (int s = 0; s < k; ++s)
-    for (int j = 0; j < na1[s] * na2[s]; ++j) {
-      int split = 1 + static_cast<int>(rng.uniform_int(3));  // quarters to the first outcome
-      if (rng.uniform_int(2) == 0) split = 4;
-      b.add_outcome(s, j, static_cast<StateId>(rng.uniform_int(k + 1)), Rational(split, 4),
-                    {reward(), reward()});
-      if (split < 4)
-        b.add_outcome(s, j, static_cast<StateId>(rng.uniform_int(k + 1)), Rational(4 - split, 4),
-                      {reward(), reward()});
-    }
-  return b.build();
-}
 
 ExactPolicy random_profile(const StochasticGame& g, Rng& rng) {
   ExactPolicy pi(g);
@@ -69,7 +37,7 @@ ExactPolicy random_profile(const StochasticGame& g, Rng& rng) {
 TEST(RandomGames, ExactAndIterativeEvaluationAgree) {
   Rng rng(20261213);
   for (int trial = 0; trial < 60; ++trial) {
-    auto g = random_game(rng);
+    auto g = test_games::random_game(rng);
     auto pi = random_profile(g, rng);
     auto ve = evaluate_policy_exact(g, pi);
     auto vd = evaluate_policy(g, to_double(g, pi));
@@ -83,7 +51,7 @@ TEST(RandomGames, ExactAndIterativeEvaluationAgree) {
 TEST(RandomGames, ExactEvaluationSolvesTheBellmanEquationExactly) {
   Rng rng(20261221);
   for (int trial = 0; trial < 80; ++trial) {
-    auto g = random_game(rng);
+    auto g = test_games::random_game(rng);
     auto pi = random_profile(g, rng);
     for (StateId s = 0; s < g.num_states(); ++s)
       for (int p = 0; p < 2; ++p) {
@@ -112,7 +80,7 @@ TEST(RandomGames, BestResponseBoundsEveryOneShotDeviationAndCertificatesMatchNas
   Rng rng(7);
   int certified = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    auto g = random_game(rng);
+    auto g = test_games::random_game(rng);
     // A random profile: the best-response value (single-agent value iteration) is at least
     // the value of every one-shot deviation (exact), in every state.
     auto pi = random_profile(g, rng);

@@ -2,8 +2,10 @@
 // examples. Each function's comment gives the game; the tests give the algebra.
 #pragma once
 
+#include <string>
 #include <vector>
 
+#include "nashgrid/core/random.h"
 #include "nashgrid/core/rational.h"
 #include "nashgrid/game/stochastic_game.h"
 
@@ -94,6 +96,40 @@ inline StochasticGame contest_game(const Rational& p, const Rational& beta) {
   b.add_outcome(ss, 1, tt, 1, {100, 50});
   b.add_outcome(ss, 2, tt, 1, {50, 100});
   b.add_outcome(ss, 3, ss, 1, {-1, -1});
+  return b.build();
+}
+
+// A random small game for property tests: two players, states 0..k-1 (k in 2..5) play on,
+// state k is terminal. Each joint action has one or two outcomes with
+// probabilities in quarters, random next states and integer rewards in [-2, 5].
+inline StochasticGame random_game(Rng& rng) {
+  const int k = 2 + static_cast<int>(rng.uniform_int(4));
+  std::vector<std::string> labels;
+  for (int c = 0; c <= k; ++c) labels.push_back("c" + std::to_string(c));
+  StochasticGameBuilder b(2, {"a", "b", "c"}, labels, Rational(9, 10));
+  std::vector<int> na1, na2;
+  for (int s = 0; s <= k; ++s) {
+    int pos[2] = {s, s};
+    int n1 = 2 + static_cast<int>(rng.uniform_int(2)), n2 = 2 + static_cast<int>(rng.uniform_int(2));
+    std::vector<std::uint8_t> a1, a2;
+    for (int a = 0; a < n1; ++a) a1.push_back(static_cast<std::uint8_t>(a));
+    for (int a = 0; a < n2; ++a) a2.push_back(static_cast<std::uint8_t>(a));
+    b.add_state(pos, s == k, {a1, a2});
+    na1.push_back(n1);
+    na2.push_back(n2);
+  }
+  b.set_start(0);
+  auto reward = [&] { return Rational(static_cast<long>(rng.uniform_int(8)) - 2); };
+  for (int s = 0; s < k; ++s)
+    for (int j = 0; j < na1[s] * na2[s]; ++j) {
+      int split = 1 + static_cast<int>(rng.uniform_int(3));  // quarters to the first outcome
+      if (rng.uniform_int(2) == 0) split = 4;
+      b.add_outcome(s, j, static_cast<StateId>(rng.uniform_int(k + 1)), Rational(split, 4),
+                    {reward(), reward()});
+      if (split < 4)
+        b.add_outcome(s, j, static_cast<StateId>(rng.uniform_int(k + 1)), Rational(4 - split, 4),
+                      {reward(), reward()});
+    }
   return b.build();
 }
 

@@ -81,5 +81,8 @@ def test_ctrl_c_stops_the_command_cleanly(tmp_path):
     out = tmp_path / "stopped-cli"
     rc, err, _ = interrupt([cli_binary(), "reproduce", "--quick", "--quiet", "--out", str(out)], tmp_path)
     assert rc == 130, (rc, err)
-    assert "the reproduction stopped by SIGINT" in err and "report.html was not written" in err, err
+    # Between two sections it is "the reproduction stopped by SIGINT", inside a batch of
+    # learning runs "the batch of training runs stopped by SIGINT": either way one line that
+    # says what was not written.
+    assert "stopped by SIGINT" in err and "report.html was not written" in err, err
     assert not (out / "report.html").exists()

@@ -62,8 +62,9 @@ struct GainWorkspace {
   std::vector<char> needed, weight_one;
   Rational term;
 
+  // discounted[s * n + p] = beta * values[s * n + p], formed once for all states.
   void state_gains(const StochasticGame& game, const ExactPolicy& policy, const std::vector<Rational>& values,
-                   StateId s) {
+                   const std::vector<Rational>& discounted, StateId s) {
     const int n = game.num_players();
     by_action.resize(n);
     weight.resize(n);
@@ -77,7 +78,6 @@ struct GainWorkspace {
       by_action[p].resize(num_actions[p]);
       for (auto& x : by_action[p]) x = 0;
     }
-    const Rational& beta = game.discount_exact();
     const int J = game.num_joint_actions(s);
     for (int j = 0; j < J; ++j) {
       for (int p = n, rest = j; p-- > 0;) {
@@ -111,7 +111,7 @@ struct GainWorkspace {
         const bool certain = is_one(k.prob_exact);
         for (int p = 0; p < n; ++p) {
           if (!needed[p]) continue;
-          term = beta * values[static_cast<std::size_t>(t.next) * n + p];
+          term = discounted[static_cast<std::size_t>(t.next) * n + p];
           term += k.reward_exact[p];
           if (!certain) term *= k.prob_exact;
           q[p] += term;
@@ -149,6 +149,16 @@ Certificate certify_exact(const StochasticGame& game, ExactPolicy&& policy_in, i
   std::vector<WorstGain> worst(chunks);
   ThreadPool pool(S >= 4 * kChunk ? (threads > 0 ? threads : default_thread_count()) : 1);
   std::vector<GainWorkspace> ws(pool.size());
+  // Every successor value enters the checks multiplied by the discount: once per state and
+  // player here instead of once per deviation that reaches it.
+  std::vector<Rational> discounted(c.values.size());
+  {
+    const Rational& beta = game.discount_exact();
+    const std::size_t N = c.values.size();
+    pool.run((N + kChunk - 1) / kChunk, 1, [&](std::size_t lo, std::size_t hi, int) {
+      for (std::size_t i = lo * kChunk; i < std::min(N, hi * kChunk); ++i) discounted[i] = beta * c.values[i];
+    });
+  }
   // One chunk of states per task, so the task index names the chunk whoever runs it.
   pool.run(chunks, 1, [&](std::size_t lo, std::size_t hi, int w) {
     for (std::size_t chunk = lo; chunk < hi; ++chunk) {
@@ -156,7 +166,7 @@ Certificate certify_exact(const StochasticGame& game, ExactPolicy&& policy_in, i
       for (std::size_t i = chunk * kChunk; i < std::min(S, (chunk + 1) * kChunk); ++i) {
         const auto s = static_cast<StateId>(i);
         if (game.is_terminal(s)) continue;
-        ws[w].state_gains(game, policy, c.values, s);
+        ws[w].state_gains(game, policy, c.values, discounted, s);
         for (int p = 0; p < game.num_players(); ++p) {
           const auto& gains = ws[w].by_action[p];
           for (int a = 0; a < static_cast<int>(gains.size()); ++a) {

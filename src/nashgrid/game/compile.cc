@@ -153,8 +153,16 @@ std::string fmt_count(double x) {
 
 MoveResolution resolve_moves(const Scenario& s, const std::vector<int>& from,
                              const std::vector<int>& target) {
+  MoveResolution res;
+  resolve_moves(s, from, target, res);
+  return res;
+}
+
+void resolve_moves(const Scenario& s, const std::vector<int>& from, const std::vector<int>& target,
+                   MoveResolution& res) {
   const int n = s.num_robots();
-  MoveResolution res{target, std::vector<bool>(n, false)};
+  res.next.assign(target.begin(), target.end());
+  res.collided.assign(n, false);
   std::vector<int>& pos = res.next;
   auto moving = [&](int i) { return !res.collided[i] && target[i] != from[i]; };
   auto bounce = [&](int i) {
@@ -185,7 +193,6 @@ MoveResolution resolve_moves(const Scenario& s, const std::vector<int>& from,
       changed = true;
     }
   }
-  return res;
 }
 
 GameSize game_size(const Scenario& s) {
@@ -318,6 +325,7 @@ StochasticGame compile(const Scenario& s, const CompileLimits& limits) {
   std::vector<std::vector<Branch>> branches(n);
   std::vector<int> from(n), local(n), act(n);
   Rational prob;  // set before every use below
+  MoveResolution res;
   for (StateId st = 0; st < num_states; ++st) {
     std::copy_n(positions.begin() + static_cast<std::ptrdiff_t>(st) * n, n, from.begin());
     if (terminal(s, from)) continue;
@@ -361,7 +369,7 @@ StochasticGame compile(const Scenario& s, const CompileLimits& limits) {
           }
           auto contests = active_contests(s, from, target);
           if (contests.empty()) {
-            MoveResolution res = resolve_moves(s, from, target);
+            resolve_moves(s, from, target, res);
             b.add_outcome(st, j, lookup(res.next), certain ? one : prob,
                           cached_rewards(from, res.next, res.collided));
           } else {
@@ -378,7 +386,7 @@ StochasticGame compile(const Scenario& s, const CompileLimits& limits) {
                   if (k != pick[c]) t[ac.robots[k]] = from[ac.robots[k]];
               }
               if (p != 0) {
-                MoveResolution res = resolve_moves(s, from, t);
+                resolve_moves(s, from, t, res);
                 b.add_outcome(st, j, lookup(res.next), p, cached_rewards(from, res.next, res.collided));
               }
               std::size_t c = contests.size();

@@ -40,5 +40,8 @@ struct MoveResolution {
 };
 MoveResolution resolve_moves(const Scenario& scenario, const std::vector<int>& from,
                              const std::vector<int>& target);
+// The same into `res`, reusing its storage (compile calls it once per outcome).
+void resolve_moves(const Scenario& scenario, const std::vector<int>& from, const std::vector<int>& target,
+                   MoveResolution& res);
 
 }  // namespace nashgrid

@@ -3,6 +3,7 @@
 // joint actions); target under 10 s per sweep and 2 GiB. BM_ExactAnalysisOfBuiltin: what
 // `nashgrid analyze NAME --all-states --exact` computes (solve, certify, every state's exact
 // table and stage equilibria) for each built-in scenario; target well under a second.
+// BM_ExactCertificateOpenGrid: the exact certificate alone on the open grids.
 #include <benchmark/benchmark.h>
 
 #include <fstream>
@@ -134,6 +135,27 @@ BENCHMARK(BM_NashValueIterationToConvergence)
     ->Arg(32)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
+
+// The exact certificate alone (rationalize the profile, evaluate it exactly, check every
+// one-shot deviation) of the level-ordered fixed point on the same maps: issue 9's dominant
+// cost on big rooms. Counter: certified exactly (1) or not.
+void BM_ExactCertificateOpenGrid(benchmark::State& state) {
+  const int w = static_cast<int>(state.range(0));
+  const StochasticGame g = square_grid_game(w);
+  NashValueIterationOptions options;
+  options.order = NashValueIterationOptions::Order::kLevels;
+  options.keep_q = false;
+  const auto r = nash_value_iteration(g, options);
+  bool exact = false;
+  for (auto _ : state) {
+    Certificate c = certify(g, r.policy);
+    exact = c.status == Certificate::Status::kExact;
+    benchmark::DoNotOptimize(c.values.data());
+  }
+  state.counters["exact"] = exact ? 1 : 0;
+  state.counters["peak_rss_MiB"] = peak_rss_mib();
+}
+BENCHMARK(BM_ExactCertificateOpenGrid)->Arg(12)->Arg(32)->Unit(benchmark::kSecond)->Iterations(1);
 
 void BM_ExactAnalysisOfBuiltin(benchmark::State& state, const char* name) {
   for (auto _ : state) {

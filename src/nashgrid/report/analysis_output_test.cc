@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "nashgrid/analysis/stage_table.h"
 #include "nashgrid/game/compile.h"
@@ -39,9 +38,18 @@ struct Analysis {
   }
 };
 
-std::size_t matches(const std::string& text, const std::string& pattern) {
-  std::regex re(pattern);
-  return static_cast<std::size_t>(std::distance(std::sregex_iterator(text.begin(), text.end(), re), {}));
+// How many times " <mark>", one or more spaces and "|" occur in the text (a marked row of a
+// stage table). By hand rather than with std::regex: GCC 12's -Wmaybe-uninitialized fires
+// inside <regex> in the sanitizer build (-Werror).
+std::size_t marked_rows(const std::string& text, char mark) {
+  std::size_t k = 0;
+  for (std::size_t i = 0; i + 3 < text.size(); ++i) {
+    if (text[i] != ' ' || text[i + 1] != mark || text[i + 2] != ' ') continue;
+    std::size_t j = i + 2;
+    while (j < text.size() && text[j] == ' ') ++j;
+    k += j < text.size() && text[j] == '|';
+  }
+  return k;
 }
 
 std::size_t count(const std::string& text, const std::string& part) {
@@ -62,7 +70,7 @@ TEST(AnalysisOutput, ThreeRobotsTextHasOneBlockPerActionOfRobotOne) {
     EXPECT_EQ(count(text, "  robot 1 " + g.action_names()[act] + ":\n"), 1u) << text;
   // Every joint action's entry once; the chosen pure equilibrium marked # exactly once.
   StageTable t = stage_table(g, a.cert, s);
-  EXPECT_EQ(matches(text, R"( # +\|)"), 1u) << text;
+  EXPECT_EQ(marked_rows(text, '#'), 1u) << text;
   int pure = 0;
   for (const auto& e : t.equilibria) {
     bool is_pure = true;
@@ -70,7 +78,7 @@ TEST(AnalysisOutput, ThreeRobotsTextHasOneBlockPerActionOfRobotOne) {
       for (const auto& x : st) is_pure = is_pure && (x == 0 || x == 1);
     pure += is_pure ? 1 : 0;
   }
-  EXPECT_EQ(matches(text, R"( \* +\|)") + 1, static_cast<std::size_t>(pure)) << text;
+  EXPECT_EQ(marked_rows(text, '*') + 1, static_cast<std::size_t>(pure)) << text;
   EXPECT_NE(text.find("Equilibrium path: " + g.state_label(s)), std::string::npos);
 }
 

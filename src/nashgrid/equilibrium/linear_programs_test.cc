@@ -124,7 +124,9 @@ TEST(CorrelatedEquilibrium, RandomSixBySixGamesPassTheirOwnCheck) {
 TEST(CorrelatedEquilibrium, CopiedModelSolvesBitForBitAsANewOne) {
   Rng rng(16);
   const auto same_bits = [](const std::vector<double>& a, const std::vector<double>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+    // (memcmp of two empty vectors would pass null pointers: UBSan says so)
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
   };
   int programs = 0;
   for (int t = 0; t < 150; ++t) {

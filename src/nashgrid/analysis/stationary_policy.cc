@@ -15,13 +15,8 @@ PolicyTable<T>::PolicyTable(const StochasticGame& game, Zero) : n_(game.num_play
 }
 
 template <class T>
-PolicyTable<T>::PolicyTable(const StochasticGame& game) : n_(game.num_players()) {
+PolicyTable<T>::PolicyTable(const StochasticGame& game) : PolicyTable(game, Zero{}) {
   const StateId S = game.num_states();
-  first_.reserve(static_cast<std::size_t>(S) * n_ + 1);
-  first_.push_back(0);
-  for (StateId s = 0; s < S; ++s)
-    for (int p = 0; p < n_; ++p) first_.push_back(first_.back() + game.num_actions(s, p));
-  probs_.resize(first_.back());
   std::vector<T> uniform;  // [k]: 1 / k, formed once per number of actions
   for (StateId s = 0; s < S; ++s)
     for (int p = 0; p < n_; ++p) {

@@ -33,6 +33,17 @@ bool write_all(int fd, std::string_view content) {
   return true;
 }
 
+// Runs `produce`, writing its pieces to fd; after a failed write the remaining pieces are
+// skipped (produce still runs to its end). Returns 0, or the errno of the failed write.
+// An exception of `produce` goes on (the caller closes fd).
+int write_pieces(int fd, const std::function<void(const PieceWriter&)>& produce) {
+  int err = 0;
+  produce([&](std::string_view piece) {
+    if (err == 0 && !write_all(fd, piece)) err = errno != 0 ? errno : EIO;
+  });
+  return err;
+}
+
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
@@ -50,18 +61,15 @@ void write_file_atomically_in_pieces(const std::filesystem::path& path,
     // (which would replace the device node by a regular file).
     const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
     if (fd < 0) throw IoError("cannot write '" + path.string() + "': " + std::strerror(errno));
-    bool ok = true;
     int err = 0;
     try {
-      produce([&](std::string_view piece) {
-        if (ok && !write_all(fd, piece)) ok = false, err = errno;
-      });
+      err = write_pieces(fd, produce);
     } catch (...) {
       ::close(fd);
       throw;
     }
-    if (::close(fd) != 0 || !ok)
-      throw IoError("cannot write '" + path.string() + "': " + std::strerror(ok ? errno : err));
+    if (::close(fd) != 0 || err != 0)
+      throw IoError("cannot write '" + path.string() + "': " + std::strerror(err != 0 ? err : errno));
     return;
   }
   // A symlink is written through (the file it points to replaced, the link kept).
@@ -78,19 +86,15 @@ void write_file_atomically_in_pieces(const std::filesystem::path& path,
   tmp += ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw IoError("cannot write '" + path.string() + "': " + std::strerror(errno));
-  bool ok = true;
   int err = 0;
   try {
-    // After a failed write the remaining pieces are skipped (produce still runs to its end).
-    produce([&](std::string_view piece) {
-      if (ok && !write_all(fd, piece)) ok = false, err = errno;
-    });
+    err = write_pieces(fd, produce);
   } catch (...) {
     ::close(fd);
     ::unlink(tmp.c_str());
     throw;
   }
-  if (!ok) {
+  if (err != 0) {
     ::close(fd);
     ::unlink(tmp.c_str());
     throw IoError("cannot write '" + path.string() + "': " + std::strerror(err));
@@ -104,6 +108,18 @@ void write_file_atomically_in_pieces(const std::filesystem::path& path,
     ::unlink(tmp.c_str());
     throw IoError("cannot rename into '" + path.string() + "': " + std::strerror(rename_err));
   }
+}
+
+void append_file_durably(const std::filesystem::path& path, std::string_view content) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | O_APPEND, 0644);
+  if (fd < 0) throw IoError("cannot append to '" + path.string() + "': " + std::strerror(errno));
+  if (!write_all(fd, content)) {
+    const int err = errno;
+    ::close(fd);
+    throw IoError("cannot append to '" + path.string() + "': " + std::strerror(err));
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw IoError("cannot flush '" + path.string() + "': " + std::strerror(errno));
 }
 
 int remove_stale_temporaries(const std::filesystem::path& dir) {

@@ -22,6 +22,10 @@ using PieceWriter = std::function<void(std::string_view)>;
 void write_file_atomically_in_pieces(const std::filesystem::path& path,
                                      const std::function<void(const PieceWriter&)>& produce);
 
+// Appends `content` to `path` (created if absent) and flushes it to disk (fsync) before
+// returning: for journals whose readers tolerate a partial last record. Throws IoError.
+void append_file_durably(const std::filesystem::path& path, std::string_view content);
+
 // Removes the temporaries NAME.tmp.PID.N that a killed writer left in `dir` (those of live
 // processes other than this one are kept). Returns how many were removed.
 int remove_stale_temporaries(const std::filesystem::path& dir);

@@ -1,39 +1,11 @@
 #include "nashgrid/experiment/checkpoint_files.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <string>
 
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
 
 namespace nashgrid {
-
-namespace {
-
-// Appends `text` to `path` and flushes it to disk before returning.
-void append_durably(const std::filesystem::path& path, const std::string& text) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | O_APPEND, 0644);
-  if (fd < 0) throw IoError(path.string() + ": cannot write the checkpoint history: " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t k = ::write(fd, text.data() + done, text.size() - done);
-    if (k < 0 && errno == EINTR) continue;
-    if (k <= 0) {
-      const int e = errno;
-      ::close(fd);
-      throw IoError(path.string() + ": cannot write the checkpoint history: " + std::strerror(e));
-    }
-    done += static_cast<std::size_t>(k);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0)
-    throw IoError(path.string() + ": cannot flush the checkpoint history: " + std::strerror(errno));
-}
-
-}  // namespace
 
 CheckpointFiles::CheckpointFiles(std::filesystem::path dir)
     : state_(dir / "checkpoint.ckpt"), history_(dir / "checkpoint.history") {}
@@ -44,7 +16,7 @@ void CheckpointFiles::save(const TrainingRun& run) {
   // The first save of a run writes the whole history (atomically: a file left by another run
   // is replaced), later ones append what is new.
   if (started_)
-    append_durably(history_, run.history_since(episodes_saved_, records_saved_));
+    append_file_durably(history_, run.history_since(episodes_saved_, records_saved_));
   else
     write_file_atomically(history_, run.history_since(0, 0));
   started_ = true;

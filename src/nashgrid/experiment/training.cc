@@ -340,8 +340,7 @@ std::vector<std::string> TrainingRun::identity() const {
     }
   }
   std::vector<std::string> words;
-  std::string options = config_.describe();
-  std::replace(options.begin(), options.end(), '\n', ' ');
+  const std::string options = config_.describe();  // one line of words
   for (std::size_t i = 0; i < options.size();) {
     std::size_t j = options.find(' ', i);
     if (j == std::string::npos) j = options.size();
@@ -526,15 +525,15 @@ void TrainingRun::restore(const std::string& text, const std::string& source) {
       e.length = r.i64();
       e.truncated = r.u64() != 0;
       const bool keep = episodes_.size() < want_episodes;
-      std::array<double, 64> buf{};
-      if (n > buf.size()) throw InputError({source, 0, 0, "chunk"}, "checkpoint history: too many players");
-      for (std::size_t p = 0; p < 2 * n; ++p) buf[p] = r.f64();
-      if (!keep) continue;
-      episodes_.push_back(e);
-      episode_returns_.insert(episode_returns_.end(), buf.begin(),
-                              buf.begin() + static_cast<std::ptrdiff_t>(n));
-      episode_discounted_.insert(episode_discounted_.end(), buf.begin() + static_cast<std::ptrdiff_t>(n),
-                                 buf.begin() + static_cast<std::ptrdiff_t>(2 * n));
+      if (keep) episodes_.push_back(e);
+      for (std::size_t p = 0; p < n; ++p) {
+        const double x = r.f64();
+        if (keep) episode_returns_.push_back(x);
+      }
+      for (std::size_t p = 0; p < n; ++p) {
+        const double x = r.f64();
+        if (keep) episode_discounted_.push_back(x);
+      }
     }
     for (std::uint64_t i = 0; i < nc; ++i) {
       CheckpointRecord c;

@@ -242,3 +242,40 @@ TEST(Sweep, ForcedPlayConditionsAreTheHandInequalities) {
 
 }  // namespace
 }  // namespace nashgrid
+
+namespace nashgrid {
+namespace {
+
+TEST(EquilibriumSearch, FallbackRulesAreTheOthersByPayoffFirstThenBounded) {
+  auto g = anti_coordination_game(Rational(9, 10), 100, -1);
+  const auto all = default_selection_rules(g);
+  SelectionRule first0;  // first:0
+  auto names = [](const std::vector<SelectionRule>& rules) {
+    std::vector<std::string> out;
+    for (const auto& r : rules) out.push_back(r.name());
+    return out;
+  };
+  const auto fb = names(fallback_selection_rules(g, first0));
+  // Every default rule but the failed one, each once.
+  ASSERT_EQ(fb.size() + 1, all.size());
+  for (const auto& r : all)
+    EXPECT_EQ(std::count(fb.begin(), fb.end(), r.name()), r.name() == "first:0" ? 0 : 1) << r.name();
+  // The rules that pick by payoff come before every first:K.
+  std::size_t last_payoff = 0, first_label = fb.size();
+  for (std::size_t i = 0; i < fb.size(); ++i) {
+    if (fb[i].rfind("first:", 0) == 0)
+      first_label = std::min(first_label, i);
+    else
+      last_payoff = i;
+  }
+  EXPECT_LT(last_payoff, first_label);
+  EXPECT_EQ(fb.front(), "welfare");
+  const auto two = names(fallback_selection_rules(g, first0, 2));
+  EXPECT_EQ(two, std::vector<std::string>(fb.begin(), fb.begin() + 2));
+  const auto without_welfare = names(fallback_selection_rules(g, SelectionRule::parse("welfare")));
+  EXPECT_EQ(std::count(without_welfare.begin(), without_welfare.end(), "welfare"), 0);
+  EXPECT_EQ(std::count(without_welfare.begin(), without_welfare.end(), "first:0"), 1);
+}
+
+}  // namespace
+}  // namespace nashgrid

@@ -37,6 +37,18 @@ std::vector<SelectionRule> default_selection_rules(const StochasticGame& game) {
   return rules;
 }
 
+std::vector<SelectionRule> fallback_selection_rules(const StochasticGame& game, const SelectionRule& failed,
+                                                    std::size_t limit) {
+  std::vector<SelectionRule> by_payoff, first;
+  for (const SelectionRule& r : default_selection_rules(game)) {
+    if (r.name() == failed.name()) continue;
+    (r.kind == SelectionRule::Kind::kFirstFromLabel ? first : by_payoff).push_back(r);
+  }
+  by_payoff.insert(by_payoff.end(), first.begin(), first.end());
+  if (limit > 0 && by_payoff.size() > limit) by_payoff.resize(limit);
+  return by_payoff;
+}
+
 std::vector<StateId> reachable_states(const StochasticGame& game, const ExactPolicy& policy, StateId from) {
   std::vector<char> seen(game.num_states(), 0);
   std::vector<StateId> order{from}, stack{from};
@@ -78,6 +90,16 @@ std::vector<FoundEquilibrium> find_equilibria(const StochasticGame& game,
                                               const NashValueIterationOptions& base,
                                               const std::function<void(const SelectionRule&)>& before_rule,
                                               const KnownRuleResult* known) {
+  std::vector<KnownRuleResult> list;
+  if (known) list.push_back(*known);
+  return find_equilibria(game, rules, base, before_rule, list);
+}
+
+std::vector<FoundEquilibrium> find_equilibria(const StochasticGame& game,
+                                              const std::vector<SelectionRule>& rules,
+                                              const NashValueIterationOptions& base,
+                                              const std::function<void(const SelectionRule&)>& before_rule,
+                                              const std::vector<KnownRuleResult>& known) {
   using Outcome = NashValueIterationResult::Outcome;
   std::vector<FoundEquilibrium> out;
   std::map<std::string, std::size_t> index;
@@ -87,9 +109,11 @@ std::vector<FoundEquilibrium> find_equilibria(const StochasticGame& game,
     const NashValueIterationResult* r = nullptr;
     std::optional<Certificate> certified;
     const Certificate* c = nullptr;
-    if (known && known->vi && known->certificate && known->rule == rule.name()) {
-      r = known->vi;
-      c = known->certificate;
+    const auto k = std::find_if(known.begin(), known.end(),
+                                [&](const KnownRuleResult& x) { return x.vi && x.rule == rule.name(); });
+    if (k != known.end()) {
+      r = k->vi;
+      c = k->certificate;  // may be null: certified below
     } else {
       NashValueIterationOptions opt = base;
       opt.selection = rule;

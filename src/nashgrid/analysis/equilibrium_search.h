@@ -32,6 +32,14 @@ struct FoundEquilibrium {
 // welfare, maxmin, own:0 .. own:n-1.
 std::vector<SelectionRule> default_selection_rules(const StochasticGame& game);
 
+// The rules to try, in order, when `failed` reached no fixed point: the default rules without
+// it, those that pick by payoff first (welfare, maxmin, own:0 .. own:n-1), then first:K in
+// order. The first:K rules all follow Lemke-Howson paths of the same stage games and tend to
+// cycle together where one does; a rule that picks by payoff keeps to one equilibrium while
+// the values move little. At most `limit` rules (0: all).
+std::vector<SelectionRule> fallback_selection_rules(const StochasticGame& game, const SelectionRule& failed,
+                                                    std::size_t limit = 0);
+
 // Distinct results in order of first appearance. Two results are the same equilibrium when
 // their exact strategies agree on every state reachable from the start (what is played).
 // A rule already solved and certified (the command's own rule): reused, not solved again.
@@ -47,6 +55,12 @@ std::vector<FoundEquilibrium> find_equilibria(
     const NashValueIterationOptions& base = {},
     const std::function<void(const SelectionRule&)>& before_rule = {},
     const KnownRuleResult* known = nullptr);
+// Several rules already solved (a null certificate: certified here as an unknown one would be).
+std::vector<FoundEquilibrium> find_equilibria(const StochasticGame& game,
+                                              const std::vector<SelectionRule>& rules,
+                                              const NashValueIterationOptions& base,
+                                              const std::function<void(const SelectionRule&)>& before_rule,
+                                              const std::vector<KnownRuleResult>& known);
 
 // States reachable from `from` when the exact profile is played (from included).
 std::vector<StateId> reachable_states(const StochasticGame& game, const ExactPolicy& policy, StateId from);

@@ -5,9 +5,12 @@
 // report/analysis_output.
 //
 // Every run ends: each selection rule stops at a fixed point, at an oscillation of its
-// selected stage equilibria, or at its sweep budget (exit code 3 when the analyzed rule did
-// not reach a fixed point; the output is still written). The multi-rule search (--search) runs by
-// default only on small games; --selection RULE alone analyzes that rule only.
+// selected stage equilibria, or at its sweep budget. Without --selection, when the default rule
+// first:0 reaches no fixed point the other rules are tried (all on small games, two more on big
+// ones) and the first certified one is analyzed, the output saying so; exit code 3 when no rule
+// tried reached a fixed point (--selection RULE: when that rule did not; the output is still
+// written). The multi-rule search (--search) runs by default only on small games; --selection
+// RULE alone analyzes that rule only.
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,8 +18,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <deque>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "nashgrid/cli/command.h"
 #include "nashgrid/cli/scenario_args.h"
@@ -29,6 +34,8 @@ namespace {
 
 // The default search (every rule: a solve and a certificate each) only up to this many states.
 constexpr StateId kDefaultSearchStates = 20000;
+// Above it, when the default rule reaches no fixed point, at most this many more rules are tried.
+constexpr std::size_t kBigGameFallbackRules = 2;
 
 struct Options {
   ScenarioArgs scenario;
@@ -135,7 +142,8 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
   auto* selection =
       cmd->add_option("--selection", o->selection,
                       "stage-equilibrium selection rule: first[:K], welfare, maxmin, own:P, random:SEED; "
-                      "given alone, only this rule is analyzed")
+                      "given alone, only this rule is analyzed (without it: first:0, and when that reaches "
+                      "no fixed point the next certified rule)")
           ->capture_default_str();
   auto* search =
       cmd->add_flag("--search", o->search,
@@ -194,16 +202,94 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
                 gib(certificate_memory(g)) + "), more than " + gib(limit));
     }
     vo.on_sweep = [&progress](const NashValueIterationProgress& p) { return progress(p); };
-    progress.start_rule(rule.name());
-    NashValueIterationResult vi = nash_value_iteration(g, vo);
-    Certificate cert = certify(g, vi.policy, 1e-9, o->threads);
+    const auto rules = default_selection_rules(g);
+    const bool big = g.num_states() > kDefaultSearchStates;
+    std::string search_note;
+    // Every selection rule costs a full solve and certificate: by default only for small games.
+    bool run_search = o->search;
+    if (o->no_search)
+      search_note = "Selection-rule search: off (--no-search; --search runs all " +
+                    std::to_string(rules.size()) + " rules)";
+    else if (!o->search && selection->count() > 0)
+      search_note = "Selection-rule search: off (--selection " + rule.name() + " alone; --search runs all " +
+                    std::to_string(rules.size()) + " rules)";
+    else if (!o->search && big)
+      search_note = "Selection-rule search: off (the game has " + std::to_string(g.num_states()) +
+                    " states, more than " + std::to_string(kDefaultSearchStates) + "; --search runs all " +
+                    std::to_string(rules.size()) + " rules)";
+    else
+      run_search = true;
+    // Every rule solved, in the order solved; tried[0] is the requested (or default) rule.
+    struct Tried {
+      SelectionRule rule;
+      NashValueIterationResult vi;
+      std::optional<Certificate> cert;
+    };
+    std::deque<Tried> tried;
+    auto solve = [&](const SelectionRule& r) -> Tried& {
+      progress.start_rule(r.name());
+      NashValueIterationOptions opt = vo;
+      opt.selection = r;
+      tried.push_back({r, nash_value_iteration(g, opt), std::nullopt});
+      Tried& t = tried.back();
+      if (t.vi.converged) t.cert.emplace(certify(g, t.vi.policy, 1e-9, o->threads));
+      return t;
+    };
+    Tried* chosen = &solve(rule);
+    // Without --selection, a default rule that reaches no fixed point is not the answer: the next
+    // rules are tried (all of them on small games, a few on big ones) and the first one that
+    // reaches a fixed point with an exact certificate is analyzed instead, else the first with
+    // an epsilon bound. Where the search runs, every rule is solved anyway: the tries are its.
+    std::string fallback_note;
+    std::vector<std::string> dropped;  // failed rules not kept for the search, in the order tried
+    if (!chosen->vi.converged && selection->count() == 0) {
+      const std::size_t limit = big && !run_search ? kBigGameFallbackRules : 0;
+      Tried* approximate = nullptr;
+      for (const SelectionRule& r : fallback_selection_rules(g, rule, limit)) {
+        Tried& t = solve(r);
+        if (t.vi.converged && t.cert->status == Certificate::Status::kExact) {
+          chosen = &t;
+          break;
+        }
+        if (t.vi.converged && t.cert->certified()) {
+          if (!approximate) approximate = &t;
+          if (!run_search) break;  // an epsilon bound will do: no more rules solved for an exact one
+          continue;
+        }
+        if (!run_search) {  // only its name is kept
+          dropped.push_back(t.rule.name());
+          tried.pop_back();
+        }
+      }
+      if (chosen == &tried.front() && approximate) chosen = approximate;
+      const std::string which =
+          run_search ? "the first with an exact certificate, else the first with an epsilon bound"
+                     : "the first with a certificate";
+      fallback_note = limit > 0
+                          ? "on a game of more than " + std::to_string(kDefaultSearchStates) +
+                                " states at most " + std::to_string(kBigGameFallbackRules) +
+                                " more rules are tried, " + which + " is analyzed; --selection RULE picks one"
+                          : "the other rules are tried in turn, " + which + " is analyzed";
+    }
+    if (!chosen->cert) chosen->cert.emplace(certify(g, chosen->vi.policy, 1e-9, o->threads));
+    NashValueIterationResult& vi = chosen->vi;
+    const Certificate& cert = *chosen->cert;
+    const SelectionRule& analyzed = chosen->rule;
     AnalysisReport a;
     a.scenario = o->scenario.scenario;
     a.game = &g;
     a.vi = &vi;
     a.cert = &cert;
-    a.selection = rule.name();
-    if (g.num_states() > kDefaultSearchStates && cert.status == Certificate::Status::kExact) {
+    a.selection = analyzed.name();
+    if (tried.size() > 1 || !dropped.empty()) {
+      a.fallback.rule = rule.name();
+      a.fallback.outcome = tried.front().vi.describe(g);
+      a.fallback.tried = dropped;
+      for (std::size_t i = 1; i < tried.size(); ++i) a.fallback.tried.push_back(tried[i].rule.name());
+      a.fallback.note = fallback_note;
+      a.fallback.found = chosen != &tried.front();
+    }
+    if (big && cert.status == Certificate::Status::kExact) {
       // Proven exactly: no deviation gains anything (one-shot deviation principle), so the
       // NashConv is 0 without the three evaluations in doubles a big game would cost.
       for (int p = 0; p < g.num_players(); ++p) {
@@ -228,25 +314,12 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
       if (std::find(a.states.begin(), a.states.end(), *s) == a.states.end()) a.states.push_back(*s);
     }
     if (a.states.empty()) a.states.push_back(g.start_state());
-    // Every selection rule costs a full solve and certificate: by default only for small games.
-    const auto rules = default_selection_rules(g);
-    bool run_search = o->search;
-    if (o->no_search)
-      a.search_note = "Selection-rule search: off (--no-search; --search runs all " +
-                      std::to_string(rules.size()) + " rules)";
-    else if (!o->search && selection->count() > 0)
-      a.search_note = "Selection-rule search: off (--selection " + rule.name() +
-                      " alone; --search runs all " + std::to_string(rules.size()) + " rules)";
-    else if (!o->search && g.num_states() > kDefaultSearchStates)
-      a.search_note = "Selection-rule search: off (the game has " + std::to_string(g.num_states()) +
-                      " states, more than " + std::to_string(kDefaultSearchStates) + "; --search runs all " +
-                      std::to_string(rules.size()) + " rules)";
-    else
-      run_search = true;
+    a.search_note = search_note;
     if (run_search) {
-      KnownRuleResult known{rule.name(), &vi, &cert};
+      std::vector<KnownRuleResult> known;
+      for (const Tried& t : tried) known.push_back({t.rule.name(), &t.vi, t.cert ? &*t.cert : nullptr});
       a.found = find_equilibria(
-          g, rules, vo, [&progress](const SelectionRule& r) { progress.start_rule(r.name()); }, &known);
+          g, rules, vo, [&progress](const SelectionRule& r) { progress.start_rule(r.name()); }, known);
     }
     progress.clear();
     if (o->compare)
@@ -255,12 +328,22 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
     // The analyzed rule found no fixed point: the output says how; the exit code says so too.
     // (Searched rules without one are listed in the output, each with how it ended.)
     if (!vi.converged) {
-      std::cerr << "nashgrid: analyze: rule " << rule.name() << ": " << vi.describe(g) << "\n"
-                << "nashgrid: analyze: the selection rule reached no fixed point (exit code 3); "
-                   "--max-iterations raises the budget, --selection picks another rule\n";
+      std::cerr << "nashgrid: analyze: rule " << rule.name() << ": " << vi.describe(g) << "\n";
+      if (!a.fallback.rule.empty()) {
+        std::cerr << "nashgrid: analyze: no selection rule reached a certified fixed point (tried "
+                  << rule.name();
+        for (const auto& name : a.fallback.tried) std::cerr << ", " << name;
+        std::cerr << "; " << fallback_note << ") (exit code 3); --max-iterations raises the budget\n";
+      } else {
+        std::cerr << "nashgrid: analyze: the selection rule reached no fixed point (exit code 3); "
+                     "--max-iterations raises the budget, --selection picks another rule\n";
+      }
       std::cout.flush();
       std::exit(3);
     }
+    if (a.fallback.found && !o->quiet)
+      std::cerr << "nashgrid: analyze: the default rule " << rule.name()
+                << " reached no fixed point; analyzed " << analyzed.name() << " instead\n";
   });
 });
 

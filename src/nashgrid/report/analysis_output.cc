@@ -140,6 +140,12 @@ std::string render_json_impl(const AnalysisReport& a, const NumberStyle& ns) {
   json root;
   root["scenario"] = a.scenario;
   root["selection"] = a.selection;
+  if (!a.fallback.rule.empty())
+    root["selection_fallback"] = {{"rule", a.fallback.rule},
+                                  {"outcome", a.fallback.outcome},
+                                  {"tried", a.fallback.tried},
+                                  {"note", a.fallback.note},
+                                  {"found", a.fallback.found}};
   root["discount"] = ns.num(g.discount_exact());
   root["start_state"] = g.state_label(g.start_state());
   std::vector<Rational> sv(a.cert->values.begin() + static_cast<std::ptrdiff_t>(g.start_state()) * n,
@@ -291,6 +297,18 @@ std::string render_text_impl(const AnalysisReport& a) {
       "{}: Nash value iteration, selection rule {} ({} after {} sweeps, residual {:.3g})\n", a.scenario,
       a.selection, a.vi->converged ? "converged" : "NOT converged", a.vi->iterations, a.vi->residual);
   if (!a.vi->converged) out += "Nash value iteration: " + a.vi->describe(g) + "\n";
+  if (!a.fallback.rule.empty()) {
+    std::string tried;
+    for (const auto& r : a.fallback.tried) tried += (tried.empty() ? "" : ", ") + r;
+    if (a.fallback.found)
+      out += "Selection: the default rule " + a.fallback.rule + " reached no fixed point (" +
+             a.fallback.outcome + "); tried after it: " + tried + "; analyzed " + a.selection + " (" +
+             a.fallback.note + ")\n";
+    else
+      out += "Selection: the default rule " + a.fallback.rule +
+             " reached no fixed point, nor did any rule tried after it (" + tried + "; " + a.fallback.note +
+             ")\n";
+  }
   out += "Certificate: " + a.cert->summary(g) + "\n";
   out += "Start state " + g.state_label(g.start_state()) + ": ";
   for (int p = 0; p < n; ++p)

@@ -18,6 +18,15 @@
 
 namespace nashgrid {
 
+// When the default selection rule reached no fixed point and `analyze` went on to other rules.
+struct SelectionFallback {
+  std::string rule;                // the default rule (empty: no fallback happened)
+  std::string outcome;             // how it ended (NashValueIterationResult::describe)
+  std::vector<std::string> tried;  // the rules tried after it, in order
+  std::string note;                // which rules are tried (the bound on big games)
+  bool found = false;              // one of `tried` reached a certified fixed point: analyzed
+};
+
 // What one analysis computed; the pointers must outlive the rendering.
 struct AnalysisReport {
   std::string scenario;
@@ -30,6 +39,7 @@ struct AnalysisReport {
   std::vector<PaperComparison> comparisons;
   std::string selection;
   std::string search_note;  // when the multi-rule search did not run: why (one line)
+  SelectionFallback fallback;
 };
 
 std::string analysis_text(const AnalysisReport& a);

@@ -194,7 +194,8 @@ std::string describe_rules(const Scenario& s) {
       s.rules.end == EndRule::kFirstGoal
           ? "  - The game ends as soon as a robot reaches one of its goals.\n"
           : "  - The game ends when every robot is on one of its goals; a robot on its goal waits there.\n";
-  out += "Discount: " + rational_text(s.discount) + "\n";
+  out += "Discount: " + rational_text(s.discount) +
+         (s.discount_is_default ? " (the default: the file gives no 'discount')" : "") + "\n";
   if (!s.parameters.empty()) {
     out += "Parameters:";
     for (const auto& p : s.parameters)

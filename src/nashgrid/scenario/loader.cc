@@ -740,6 +740,7 @@ Scenario Loader::load(std::string_view text) {
     fail(root, "robots", "missing key 'robots'");
   }
   if (root["discount"]) sc_.discount = number(root["discount"], "discount");
+  sc_.discount_is_default = !root["discount"] && !overrides_.count("discount");
   if (auto o = overrides_.find("discount"); o != overrides_.end()) sc_.discount = o->second;
   if (sc_.discount < 0 || sc_.discount >= 1)
     throw InputError(root["discount"] && !overrides_.count("discount")

@@ -272,5 +272,17 @@ TEST(Describe, DrawsLabelsStartsAndGoals) {
   EXPECT_NE(tiny.find("#"), std::string::npos) << tiny;
 }
 
+// Issue 10, item 14: a missing discount silently meant 0.99; show now says it is the default.
+TEST(Describe, StatesTheDefaultDiscount) {
+  std::string no_discount = with("discount: 9/10\n", "");
+  const Scenario s = load_scenario_text(no_discount, "d.yaml");
+  EXPECT_TRUE(s.discount_is_default);
+  EXPECT_EQ(s.discount, Rational(99, 100));
+  EXPECT_NE(describe_rules(s).find("(the default: the file gives no 'discount')"), std::string::npos);
+  EXPECT_FALSE(load_scenario_text(kBase, "d.yaml").discount_is_default);
+  EXPECT_FALSE(load_scenario_text(no_discount, "d.yaml", {{"discount", Rational(1, 2)}}).discount_is_default);
+  EXPECT_EQ(describe_rules(load_scenario_text(kBase, "d.yaml")).find("the default"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace nashgrid

@@ -93,6 +93,7 @@ struct Scenario {
   Rules rules;
   std::vector<Robot> robots;
   Rational discount = Rational(99, 100);
+  bool discount_is_default = false;  // no `discount:` in the file and none set: 99/100 applies
   std::vector<Parameter> parameters;
   std::vector<Barrier> barriers;
   std::vector<OutcomeOverride> overrides;

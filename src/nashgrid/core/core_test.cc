@@ -3,15 +3,38 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/odometer.h"
 #include "nashgrid/core/random.h"
 #include "nashgrid/core/rational.h"
 
 namespace nashgrid {
 namespace {
+
+TEST(Odometer, VisitsEveryCombinationOnceLastDigitFastest) {
+  const int radix[3] = {2, 1, 3};
+  std::vector<int> d(3, 0);
+  std::vector<std::vector<int>> seen;
+  std::vector<int> changed;
+  int k = 0;
+  do {
+    seen.push_back(d);
+    changed.push_back(k);
+  } while ((k = next_combination(std::span<int>(d), [&](int i) { return radix[i]; })) >= 0);
+  ASSERT_EQ(seen.size(), 6u);
+  // Numbered as mixed-radix integers, the combinations come in order 0, 1, ..., 5.
+  for (std::size_t i = 0; i < seen.size(); ++i)
+    EXPECT_EQ(seen[i][0] * 3 + seen[i][1] * 3 + seen[i][2], static_cast<int>(i));
+  EXPECT_EQ(changed, (std::vector<int>{0, 2, 2, 0, 2, 2}));
+  EXPECT_EQ(d, (std::vector<int>{0, 0, 0}));  // back to the start after the last
+  std::vector<std::size_t> empty;
+  EXPECT_EQ(next_combination(std::span<std::size_t>(empty), [](int) { return 4; }), -1);
+}
 
 TEST(Rational, ParsesFractionsDecimalsAndIntegersExactly) {
   EXPECT_EQ(*parse_rational("1/3"), Rational(1, 3));

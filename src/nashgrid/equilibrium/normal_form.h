@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "nashgrid/core/odometer.h"
+
 namespace nashgrid {
 
 template <class T>
@@ -41,6 +43,13 @@ class NormalFormGame {
       index /= static_cast<std::size_t>(num_actions_[p]);
     }
     return a;
+  }
+
+  // Steps a (one action per player) to the next profile in index order, the last player
+  // fastest; returns the first player whose action changed, or -1 after the last profile
+  // (a is then all zeros).
+  int next_profile(std::span<int> a) const {
+    return next_combination(a, [this](int p) { return num_actions_[static_cast<std::size_t>(p)]; });
   }
 
   T& payoff(std::size_t profile, int player) { return payoffs_[profile * num_actions_.size() + player]; }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <functional>
 
+#include "nashgrid/core/odometer.h"
+
 namespace nashgrid::nplayer {
 
 std::vector<int> action_offsets(const std::vector<int>& num_actions) {
@@ -26,9 +28,8 @@ void deviation_values(const NormalFormGame<double>& game, const std::vector<int>
     suf[n] = 1;
     for (int q = n; q-- > 0;) suf[q] = suf[q + 1] * s[off[q] + a[q]];
     for (int p = 0; p < n; ++p) u[off[p] + a[p]] += pay[k * n + p] * (pre[p] * suf[p + 1]);
-    int q = n - 1;  // next profile, last player fastest; refresh the prefix products it changes
-    while (q >= 0 && ++a[q] == game.num_actions(q)) a[q--] = 0;
-    if (q < 0) break;
+    const int q = game.next_profile(std::span<int>(a, static_cast<std::size_t>(n)));
+    if (q < 0) break;  // refresh the prefix products the step changed
     for (int r = q; r < n; ++r) pre[r + 1] = pre[r] * s[off[r] + a[r]];
   }
 }
@@ -154,9 +155,7 @@ bool support_newton(const NormalFormGame<double>& game, const std::vector<int>& 
           j[static_cast<std::size_t>(col[p]) * m + col[q]] += rest;
         }
       }
-      int p = n - 1;
-      while (p >= 0 && ++idx[p] == static_cast<int>(acts[p].size())) idx[p--] = 0;
-      if (p < 0) break;
+      if (next_combination(std::span<int>(idx), [&](int p) { return acts[p].size(); }) < 0) break;
     }
     for (int p = 0; p < n; ++p) {
       const int vcol = nv + p;

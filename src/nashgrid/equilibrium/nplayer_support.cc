@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 
+#include "nashgrid/core/odometer.h"
 #include "nashgrid/core/random.h"
 #include "nashgrid/equilibrium/support_enumeration.h"
 #include "nashgrid/equilibrium/verify.h"
@@ -78,10 +79,7 @@ class SupportSystem {
           }
         }
       }
-      for (int p = n_; p-- > 0;) {
-        if (++a[p] < g_.num_actions(p)) break;
-        a[p] = 0;
-      }
+      g_.next_profile(a);
     }
     for (int p = 0; p < n_; ++p) {
       const int vcol = offset_[n_] + p;
@@ -141,14 +139,11 @@ std::vector<Equilibrium<double>> support_search_equilibria(const NormalFormGame<
   // Size profiles ordered by total, then imbalance, then lexicographically.
   std::vector<std::vector<int>> sizes;
   {
-    std::vector<int> k(n, 1);
-    while (true) {
-      sizes.push_back(k);
-      int p = n - 1;
-      while (p >= 0 && k[p] == game.num_actions(p)) k[p--] = 1;
-      if (p < 0) break;
-      ++k[p];
-    }
+    std::vector<int> k(n, 0);  // support sizes minus one
+    do {
+      sizes.emplace_back(k.begin(), k.end());
+      for (int& size : sizes.back()) ++size;
+    } while (next_combination(std::span<int>(k), [&](int p) { return game.num_actions(p); }) >= 0);
     auto key = [](const std::vector<int>& v) {
       int sum = 0, mx = 0, mn = 1 << 30;
       for (int x : v) sum += x, mx = std::max(mx, x), mn = std::min(mn, x);
@@ -221,10 +216,7 @@ std::vector<Equilibrium<double>> support_search_equilibria(const NormalFormGame<
         if (opt.max_equilibria != 0 && found.size() >= opt.max_equilibria) return found;
         break;
       }
-      int p = n - 1;
-      while (p >= 0 && idx[p] + 1 == combos[p].size()) idx[p--] = 0;
-      if (p < 0) break;
-      ++idx[p];
+      if (next_combination(std::span<std::size_t>(idx), [&](int p) { return combos[p].size(); }) < 0) break;
     }
   }
   return found;

@@ -23,10 +23,7 @@ std::vector<std::size_t> pure_equilibrium_profiles(const NormalFormGame<T>& game
         }
     }
     if (stable) out.push_back(k);
-    for (int p = n; p-- > 0;) {
-      if (++a[p] < game.num_actions(p)) break;
-      a[p] = 0;
-    }
+    game.next_profile(a);
   }
   return out;
 }

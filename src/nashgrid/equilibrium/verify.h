@@ -44,10 +44,7 @@ StrategyProfile<T> deviation_payoffs(const NormalFormGame<T>& game, const Strate
         if (q != p) others *= s[q][a[q]];
       if (others != 0) dev[p][a[p]] += others * game.payoff(k, p);
     }
-    for (int p = n; p-- > 0;) {  // next profile, last player fastest
-      if (++a[p] < game.num_actions(p)) break;
-      a[p] = 0;
-    }
+    game.next_profile(a);
   }
   return dev;
 }

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/odometer.h"
 
 namespace nashgrid {
 
@@ -30,14 +31,9 @@ class Placements {
         for (int b = a + 1; b < n && ok; ++b)
           if (pos[a] == pos[b] && !s_.shared_cell(pos[a])) ok = false;
       if (ok) f(pos);
-      int k = n - 1;
-      while (k >= 0 && ++idx[k] == static_cast<int>(free_.size())) {
-        idx[k] = 0;
-        pos[k] = free_[0];
-        --k;
-      }
+      const int k = next_combination(std::span<int>(idx), [&](int) { return free_.size(); });
       if (k < 0) return;
-      pos[k] = free_[idx[k]];
+      for (int r = k; r < n; ++r) pos[r] = free_[idx[r]];
     }
   }
   std::size_t num_free() const { return free_.size(); }
@@ -389,20 +385,17 @@ StochasticGame compile(const Scenario& s, const CompileLimits& limits) {
                 resolve_moves(s, from, t, res);
                 b.add_outcome(st, j, lookup(res.next), p, cached_rewards(from, res.next, res.collided));
               }
-              std::size_t c = contests.size();
-              while (c > 0 && ++pick[c - 1] > contests[c - 1].robots.size()) pick[--c] = 0;
-              if (c == 0) break;
+              // pick[c] == robots.size(): contest c has no winner
+              if (next_combination(std::span<std::size_t>(pick),
+                                   [&](int c) { return contests[c].robots.size() + 1; }) < 0)
+                break;
             }
           }
-          int k = n - 1;
-          while (k >= 0 && ++combo[k] == static_cast<int>(branches[k].size())) combo[k--] = 0;
-          if (k < 0) break;
+          if (next_combination(std::span<int>(combo), [&](int i) { return branches[i].size(); }) < 0) break;
         }
       }
-      for (int k = n - 1; k >= 0; --k) {  // next joint action, row-major, robot 1 most significant
-        if (++local[k] < static_cast<int>(legal[k].size())) break;
-        local[k] = 0;
-      }
+      // next joint action, row-major, robot 1 most significant
+      next_combination(std::span<int>(local), [&](int i) { return legal[i].size(); });
     }
   }
   return b.build();

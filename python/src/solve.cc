@@ -41,23 +41,8 @@ py::list profiles(const std::vector<Equilibrium<T>>& eqs) {
   return out;
 }
 
-// Each exact number rounded once to the nearest double.
-std::vector<Equilibrium<double>> rounded(const std::vector<Equilibrium<Rational>>& eqs) {
-  std::vector<Equilibrium<double>> out;
-  for (const auto& e : eqs) {
-    Equilibrium<double> d;
-    for (const auto& s : e.strategies) {
-      d.strategies.emplace_back();
-      for (const auto& v : s) d.strategies.back().push_back(nearest_double(v));
-    }
-    for (const auto& v : e.payoffs) d.payoffs.push_back(nearest_double(v));
-    out.push_back(std::move(d));
-  }
-  return out;
-}
-
 py::list exact_or_rounded(const std::vector<Equilibrium<Rational>>& eqs, bool exact) {
-  return exact ? profiles(eqs) : profiles(rounded(eqs));
+  return exact ? profiles(eqs) : profiles(nearest_doubles(eqs));
 }
 
 Bimatrix<Rational> two_players(const NormalFormGame<Rational>& g, const std::string& method) {

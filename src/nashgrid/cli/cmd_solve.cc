@@ -53,20 +53,7 @@ nlohmann::json jnum(const Rational& v) { return to_string(v); }
 
 // Without --exact, games read from a file (exact numbers) are still solved exactly by the
 // two-player methods, and the results rounded once to the nearest double: correct to the
-// last digit, unlike a floating-point solve.
-std::vector<Equilibrium<double>> rounded(const std::vector<Equilibrium<Rational>>& eqs) {
-  std::vector<Equilibrium<double>> out;
-  for (const auto& e : eqs) {
-    Equilibrium<double> d;
-    for (const auto& s : e.strategies) {
-      d.strategies.emplace_back();
-      for (const auto& v : s) d.strategies.back().push_back(nearest_double(v));
-    }
-    for (const auto& v : e.payoffs) d.payoffs.push_back(nearest_double(v));
-    out.push_back(std::move(d));
-  }
-  return out;
-}
+// last digit, unlike a floating-point solve (nearest_doubles).
 
 template <class T>
 void add_profiles(const std::vector<Equilibrium<T>>& eqs, const char* tag, Outcome& out) {
@@ -170,14 +157,14 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
       if (a.exact)
         add_profiles(eqs, "NE", out);
       else
-        add_profiles(rounded(eqs), "NE", out);
+        add_profiles(nearest_doubles(eqs), "NE", out);
     } else if (m == "support") {
       if (g.num_players() == 2) {
         const auto b = to_bimatrix(g);
         if (a.exact)
           add_profiles(support_enumeration(b), "NE", out);
         else
-          add_profiles(rounded(support_enumeration(b)), "NE", out);
+          add_profiles(nearest_doubles(support_enumeration(b)), "NE", out);
       } else {
         if (a.exact)
           throw InputError(SourceLocation{file, 0, 0, "--exact"},
@@ -214,7 +201,7 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
       if (a.exact)
         add_profiles(pure_equilibria(g), "NE", out);
       else
-        add_profiles(rounded(pure_equilibria(g)), "NE", out);
+        add_profiles(nearest_doubles(pure_equilibria(g)), "NE", out);
     } else if (m == "minimax") {
       two_players(g, file, m);
       const auto z = solve_zero_sum(gd);

@@ -48,4 +48,18 @@ bool is_nash(const NormalFormGame<Rational>& game, const StrategyProfile<Rationa
   return true;
 }
 
+std::vector<Equilibrium<double>> nearest_doubles(const std::vector<Equilibrium<Rational>>& eqs) {
+  std::vector<Equilibrium<double>> out;
+  out.reserve(eqs.size());
+  for (const auto& e : eqs) {
+    Equilibrium<double>& d = out.emplace_back();
+    for (const auto& s : e.strategies) {
+      auto& row = d.strategies.emplace_back();
+      for (const auto& v : s) row.push_back(nearest_double(v));
+    }
+    for (const auto& v : e.payoffs) d.payoffs.push_back(nearest_double(v));
+  }
+  return out;
+}
+
 }  // namespace nashgrid

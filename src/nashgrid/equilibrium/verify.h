@@ -94,4 +94,17 @@ bool is_nash(const Bimatrix<double>& game, const StrategyProfile<double>& s, dou
 // Exact: probability vectors and zero regret.
 bool is_nash(const NormalFormGame<Rational>& game, const StrategyProfile<Rational>& s);
 
+// True when every player plays one action with probability 1.
+template <class T>
+bool is_pure(const Equilibrium<T>& e) {
+  for (const auto& st : e.strategies)
+    for (const auto& x : st)
+      if (x != T(0) && x != T(1)) return false;
+  return true;
+}
+
+// Each exact number rounded once to the nearest double (correct to the last digit, unlike
+// a solve in doubles).
+std::vector<Equilibrium<double>> nearest_doubles(const std::vector<Equilibrium<Rational>>& eqs);
+
 }  // namespace nashgrid

@@ -11,6 +11,7 @@
 #include "nashgrid/analysis/stationary_policy.h"
 #include "nashgrid/analysis/sweep.h"
 #include "nashgrid/core/error.h"
+#include "nashgrid/equilibrium/verify.h"
 #include "nashgrid/game/compile.h"
 #include "nashgrid/report/paper_comparison.h"
 #include "nashgrid/report/reproduction_context.h"
@@ -37,13 +38,6 @@ Solved solve(const std::string& name, std::ostream& log) {
   Certificate c = certify(g, vi.policy);
   auto cmp = compare_with_paper(name, {}, g, c);
   return {name, std::move(g), std::move(c), std::move(cmp)};
-}
-
-bool is_pure(const Equilibrium<Rational>& e) {
-  for (const auto& st : e.strategies)
-    for (const auto& x : st)
-      if (sgn(x) > 0 && x != 1) return false;
-  return true;
 }
 
 std::string pair_text(const std::vector<Rational>& q, std::size_t joint, int n, bool exact) {

@@ -11,6 +11,7 @@
 #include "nashgrid/analysis/stationary_policy.h"
 #include "nashgrid/analysis/sweep.h"
 #include "nashgrid/core/error.h"
+#include "nashgrid/equilibrium/verify.h"
 #include "nashgrid/game/compile.h"
 
 namespace nashgrid {
@@ -299,11 +300,7 @@ std::vector<PaperComparison> compare_with_paper(const std::string& scenario, con
     int pure = 0;
     std::string names;
     for (const auto& e : t.equilibria) {
-      bool is_pure = true;
-      for (const auto& st : e.strategies)
-        for (const auto& x : st)
-          if (sgn(x) > 0 && x != 1) is_pure = false;
-      if (!is_pure) continue;
+      if (!is_pure(e)) continue;
       ++pure;
       names += (names.empty() ? "" : ", ") + describe_strategies(g, s, e.strategies);
     }

@@ -15,6 +15,7 @@
 
 #include "nashgrid/cli/command.h"
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/text.h"
 #include "nashgrid/equilibrium/bimatrix.h"
 #include "nashgrid/equilibrium/lemke_howson.h"
 #include "nashgrid/equilibrium/linear_programs.h"
@@ -43,6 +44,7 @@ struct SolveArgs {
 // One solved game, already formatted.
 struct Outcome {
   std::string file, error, text;
+  SourceLocation where;  // of the error, when known
   nlohmann::json json;
 };
 
@@ -236,6 +238,7 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
     }
   } catch (const InputError& e) {
     out.error = e.what();
+    out.where = e.where();
     if (e.where().file.empty()) out.error = file + ": " + out.error;
   } catch (const ResourceLimitError& e) {
     out.error = file + ": " + e.what() + " (raise --max-memory)";
@@ -277,6 +280,9 @@ void run(const SolveArgs& a) {
   worker();
   for (auto& t : pool) t.join();
 
+  // Each bad file is one line on stderr. stdout holds results only: one game's error leaves it
+  // empty; with many games, a failed one's section (text) says so, and its JSON entry is
+  // {"file", "error", "line", "column", "field"} (the last three when known).
   const bool many = files.size() > 1;
   std::string text;
   nlohmann::json all = nlohmann::json::array();
@@ -284,23 +290,27 @@ void run(const SolveArgs& a) {
   for (const auto& r : results) {
     if (!r.error.empty()) {
       ++failed;
-      std::cerr << "nashgrid: error: " << r.error << "\n";
+      std::cerr << "nashgrid: error: " << escape_control(r.error) << "\n";
     }
     if (a.format == "json") {
       nlohmann::json j = r.json;
-      if (!r.error.empty()) j = {{"file", r.file}, {"error", r.error}};
+      if (!r.error.empty()) {
+        j = {{"file", r.file}, {"error", r.error}};
+        if (r.where.line > 0) j["line"] = r.where.line;
+        if (r.where.column > 0) j["column"] = r.where.column;
+        if (!r.where.field.empty()) j["field"] = r.where.field;
+      }
       if (!many) j.erase("file");
       all.push_back(j);
     } else {
       if (many) text += "# " + r.file + "\n";
-      text += r.error.empty() ? r.text : "# error: " + r.error + "\n";
+      text += r.error.empty() ? r.text : many ? "# not solved (the error is on stderr)\n" : "";
     }
   }
+  if (failed > 0 && !many) throw ReportedFailure();
   if (a.format == "json") text = (many ? all.dump(2) : all[0].dump(2)) + "\n";
   emit(text);
-  if (failed > 0)
-    throw InputError(SourceLocation{}, std::to_string(failed) + " of " + std::to_string(files.size()) +
-                                           " game file(s) could not be solved (see above)");
+  if (failed > 0) throw ReportedFailure();
 }
 
 const bool registered = register_command(60, "solve", [](CLI::App& app) {

@@ -15,6 +15,9 @@ bool register_command(int order, const char* name, std::function<void(CLI::App& 
 // The same for a subcommand whose name is not given: always set up.
 bool register_command(int order, std::function<void(CLI::App& app)> setup);
 
+// Thrown by a subcommand whose errors are already on stderr (one line each): exit 2, nothing more.
+struct ReportedFailure {};
+
 // Writes text to stdout, or atomically to `path` when it is non-empty.
 void emit(const std::string& text, const std::string& path = "");
 

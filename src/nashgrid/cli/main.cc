@@ -62,7 +62,17 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // A bad command-line value: one line, like every other error; CLI11's "--jobs: ..." names
+    // the field.
+    std::string what = e.what();
+    if (what.starts_with("-"))
+      if (const auto colon = what.find(": "); colon != std::string::npos && what.find(' ') > colon)
+        what = "field '" + what.substr(0, colon) + "'" + what.substr(colon);
+    std::cerr << "nashgrid: error: " << escape_control(what) << " (see --help)\n";
+    return 2;
+  } catch (const cli::ReportedFailure&) {
+    return 2;
   } catch (const Interrupted& e) {
     std::cerr << "nashgrid: " << e.what() << "\n";
     return 128 + e.signal();

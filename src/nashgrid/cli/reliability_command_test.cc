@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace {
@@ -87,6 +88,64 @@ TEST(ReliabilityCommand, DevicesAndFoldersAreNotRead) {
   const auto p = run("solve /dev/stdin < " + std::string(NASHGRID_SOURCE_DIR) +
                      "/tests/data/nfg/battle_of_the_sexes.nfg");
   EXPECT_EQ(p.code, 0) << p.out;
+}
+
+// Item 12: every error is one line on stderr, "nashgrid: error: file:line:column: field 'f': what"
+// with the parts that are known; stdout then holds no result (solve used to add a second
+// stderr line, "1 of 1 game file(s) could not be solved", and "# error: ..." or a JSON error
+// object on stdout). Several games: a failed one's section or JSON entry says so, with its
+// line and column, and the rest are still solved.
+TEST(ReliabilityCommand, EveryErrorIsOneLineWithItsPosition) {
+  const std::string bad = write_temp("bad.nfg", "NFG 1 R \"x\" { \"1\" \"2\" } { 2 2 }\n1 1 0 x 0 0 1 1\n");
+  const std::string good = std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/battle_of_the_sexes.nfg";
+  const std::string yaml = write_temp("div0.yaml", builtin_with("hu-wellman-gg1", "goal: 100", "goal: 1/0"));
+  const std::string err_file = (temp_dir() / "stderr.txt").string();
+  const auto split = [&](const std::string& args) {
+    const auto r = run(args + " 2>" + err_file, 120, false);
+    std::ifstream in(err_file);
+    return std::pair{r, std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>())};
+  };
+  struct Case {
+    std::string args, starts;
+  };
+  const std::string payoff = bad + ":2:7: expected payoff of player 2 at profile 2";
+  const std::vector<Case> cases = {
+      {"solve " + bad, payoff},
+      {"solve " + bad + " --format json", payoff},
+      {"solve " + bad + " --method all --exact", payoff},
+      {"validate paper-2 --set p=1/0", "--set:1:5: field 'p': division by zero"},
+      {"validate paper-2 --set discount=0.9 --set \"p=1/(1-1)\"", "--set:2:5: field 'p': division by zero"},
+      {"validate paper-2 --set p", "--set:1:1: field 'p': expected NAME=VALUE"},
+      {"validate " + yaml, yaml + ":25:11: field 'rewards.goal': division by zero"},
+      {"analyze " + yaml + " --format json", yaml + ":25:11: field 'rewards.goal': division by zero"},
+      {"solve " + good + " --jobs 0", "field '--jobs': "},
+      {"analyze paper-1 --no-such-option", ""},
+  };
+  for (const auto& c : cases) {
+    const auto [r, err] = split(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << ": " << err;
+    EXPECT_TRUE(one_line(err)) << c.args << ": " << err;
+    EXPECT_EQ(err.rfind("nashgrid: error: " + c.starts, 0), 0u) << c.args << ": " << err;
+    EXPECT_EQ(r.out, "") << c.args;
+  }
+  // Several games: one line per bad file on stderr; stdout has the others' results.
+  auto [t, terr] = split("solve " + bad + " " + good + " --method pure --exact");
+  EXPECT_EQ(t.code, 2);
+  EXPECT_EQ(terr, "nashgrid: error: " + payoff +
+                      " (8 payoffs expected) as a finite number (integer, decimal or "
+                      "p/q), found 'x'\n");
+  EXPECT_EQ(t.out,
+            "# " + bad + "\n# not solved (the error is on stderr)\n# " + good + "\nNE,1,0,1,0\nNE,0,1,0,1\n");
+  auto [j, jerr] = split("solve " + bad + " " + good + " --method pure --format json");
+  EXPECT_EQ(j.code, 2);
+  EXPECT_TRUE(one_line(jerr)) << jerr;
+  const auto json = nlohmann::json::parse(j.out);
+  ASSERT_EQ(json.size(), 2u) << j.out;
+  EXPECT_EQ(json[0]["file"], bad);
+  EXPECT_EQ(json[0]["line"], 2);
+  EXPECT_EQ(json[0]["column"], 7);
+  EXPECT_EQ(std::string(json[0]["error"]).rfind(payoff, 0), 0u) << j.out;
+  EXPECT_EQ(json[1]["equilibria"].size(), 2u) << j.out;
 }
 
 // Item 5: goal 1e400 failed later with no file name; 1e308 wrote inf / null and exited 0.

@@ -1,5 +1,6 @@
 #include "nashgrid/cli/scenario_args.h"
 
+#include "nashgrid/core/text.h"
 #include "nashgrid/game/compile.h"
 #include "nashgrid/scenario/expression.h"
 
@@ -18,15 +19,18 @@ void add_scenario_args(CLI::App* cmd, ScenarioArgs& args) {
 
 ParamOverrides parse_overrides(const std::vector<std::string>& sets) {
   ParamOverrides out;
-  for (const auto& s : sets) {
+  // Errors are placed as "--set:K:C": the K-th --set, column C of its NAME=VALUE.
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const std::string& s = sets[k];
     auto eq = s.find('=');
     std::string name = eq == std::string::npos ? s : s.substr(0, eq);
     while (!name.empty() && name.back() == ' ') name.pop_back();
     while (!name.empty() && name.front() == ' ') name.erase(name.begin());
-    SourceLocation where{"--set", 0, 0, name.empty() ? s : name};
+    SourceLocation where{"--set", static_cast<int>(k) + 1, 1, name.empty() ? s : name};
     if (eq == std::string::npos || name.empty())
       throw InputError(where, "expected NAME=VALUE, not '" + s + "'");
     if (out.count(name)) throw InputError(where, "'" + name + "' is set twice");
+    where.column = line_column(s, eq + 1).column;
     out[name] = evaluate_expression(std::string_view(s).substr(eq + 1), {}, where);
   }
   return out;

@@ -7,6 +7,7 @@
 
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/text.h"
 
 namespace nashgrid {
 
@@ -15,8 +16,7 @@ namespace {
 struct Token {
   enum Kind { kWord, kString, kOpen, kClose, kComma, kEnd } kind;
   std::string text;
-  int line;
-  int column = 0;
+  std::size_t offset = 0;  // of its first byte: errors name its line and column
 };
 
 class Lexer {
@@ -24,34 +24,19 @@ class Lexer {
   Lexer(std::string_view text, const std::string& file) : s_(text), file_(file) {}
 
   Token next() {
-    Token t = scan();
-    t.column = static_cast<int>(start_ - line_start_) + 1;
-    if (t.line != line_at_start_) t.column = 0;  // a token over several lines: no column
-    return t;
-  }
-
-  Token scan() {
-    while (pos_ < s_.size()) {
-      const char c = s_[pos_];
-      if (!std::isspace(static_cast<unsigned char>(c))) break;
-      ++pos_;
-      if (c == '\n') ++line_, line_start_ = pos_;
-    }
-    start_ = pos_;
-    line_at_start_ = line_;
-    if (pos_ >= s_.size()) return {Token::kEnd, "", line_};
+    while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
+    const std::size_t start = pos_;
+    if (pos_ >= s_.size()) return {Token::kEnd, "", start};
     const char c = s_[pos_];
-    if (c == '{') return ++pos_, Token{Token::kOpen, "{", line_};
-    if (c == '}') return ++pos_, Token{Token::kClose, "}", line_};
-    if (c == ',') return ++pos_, Token{Token::kComma, ",", line_};
+    if (c == '{') return ++pos_, Token{Token::kOpen, "{", start};
+    if (c == '}') return ++pos_, Token{Token::kClose, "}", start};
+    if (c == ',') return ++pos_, Token{Token::kComma, ",", start};
     if (c == '"') {
-      const int start_line = line_;
       std::string out;
       ++pos_;
       while (true) {
-        if (pos_ >= s_.size()) fail(start_line, "unterminated string");
+        if (pos_ >= s_.size()) fail(start, "unterminated string");
         const char d = s_[pos_++];
-        if (d == '\n') ++line_, line_start_ = pos_;
         if (d == '\\' && pos_ < s_.size()) {
           out += s_[pos_++];
           continue;
@@ -59,24 +44,24 @@ class Lexer {
         if (d == '"') break;
         out += d;
       }
-      return {Token::kString, out, start_line};
+      return {Token::kString, out, start};
     }
-    const std::size_t start = pos_;
     while (pos_ < s_.size() && !std::isspace(static_cast<unsigned char>(s_[pos_])) && s_[pos_] != '{' &&
            s_[pos_] != '}' && s_[pos_] != ',' && s_[pos_] != '"')
       ++pos_;
-    return {Token::kWord, std::string(s_.substr(start, pos_ - start)), line_};
+    return {Token::kWord, std::string(s_.substr(start, pos_ - start)), start};
   }
 
-  [[noreturn]] void fail(int line, const std::string& what, int column = 0) const {
-    throw InputError(SourceLocation{file_, line, column, ""}, what);
+  // Line and column (in characters) of the byte at `offset`.
+  [[noreturn]] void fail(std::size_t offset, const std::string& what) const {
+    const LineColumn lc = line_column(s_, offset);
+    throw InputError(SourceLocation{file_, lc.line, lc.column, ""}, what);
   }
 
  private:
   std::string_view s_;
   const std::string& file_;
-  std::size_t pos_ = 0, start_ = 0, line_start_ = 0;
-  int line_ = 1, line_at_start_ = 1;
+  std::size_t pos_ = 0;
 };
 
 // A word as quoted in a message: long ones (a million digits) cut, with their length.
@@ -173,7 +158,7 @@ class Parser {
         if (k.get_den() != 1 || k < 0 || k > static_cast<long>(outcomes.size()))
           fail("outcome number " + to_string(k) + " of profile " + std::to_string(t + 1) + " is not in 0.." +
                    std::to_string(outcomes.size()),
-               prev_line_);
+               prev_offset_);
         const std::size_t idx = ours(g, t);
         for (int p = 0; p < n; ++p)
           g.payoff(idx, p) = k == 0 ? Rational(0) : outcomes[k.get_num().get_ui() - 1][p];
@@ -202,13 +187,11 @@ class Parser {
     return g.profile_index(a);
   }
   void advance() {
-    prev_line_ = cur_.line;
+    prev_offset_ = cur_.offset;
     cur_ = lex_.next();
   }
-  [[noreturn]] void fail(const std::string& what, int line = 0) const {
-    if (line) lex_.fail(line, what);
-    lex_.fail(cur_.line, what, cur_.column);
-  }
+  [[noreturn]] void fail(const std::string& what) const { lex_.fail(cur_.offset, what); }
+  [[noreturn]] void fail(const std::string& what, std::size_t offset) const { lex_.fail(offset, what); }
   void expect(Token::Kind k, const std::string& what) {
     if (cur_.kind != k) fail("expected " + what + ", found " + describe(cur_));
     advance();
@@ -233,8 +216,8 @@ class Parser {
   }
 
   Lexer lex_;
-  Token cur_{Token::kEnd, "", 1};
-  int prev_line_ = 1;
+  Token cur_{Token::kEnd, "", 0};
+  std::size_t prev_offset_ = 0;
 };
 
 std::string quoted(const std::string& s) {

@@ -81,6 +81,23 @@ TEST(Nfg, ErrorsNameFileLineAndWhat) {
   EXPECT_THROW(read_nfg(data("bad_truncated.nfg")), InputError);
 }
 
+// Issue 10, item 12: every error names its line and column (in characters), also for an
+// unterminated string (at its opening quote), a string over several lines (its column used to
+// be garbage) and an outcome number out of range (it had its line only).
+TEST(Nfg, EveryErrorHasLineAndColumn) {
+  EXPECT_EQ(error_of("NFG 1 R \"x\n\n"), "t.nfg:1:9: unterminated string");
+  EXPECT_EQ(error_of("NFG 1 R \"x\" \"a\nb\" { 2 }"),
+            "t.nfg:1:13: expected '{' opening the list of player names, found string \"a\nb\"");
+  EXPECT_EQ(error_of("NFG 1 R \"x\"\n{ \"1\" } { 2 }\n{ { \"\" 1 } }\n1 2"),
+            "t.nfg:4:3: outcome number 2 of profile 2 is not in 0..1");
+  EXPECT_EQ(error_of("NFG 1 R \"\xc3\xa9\" { \"1\" } { x }"),
+            "t.nfg:1:23: expected a positive number of strategies, found 'x'");
+  EXPECT_EQ(error_of("NFG 1 R \"x\" { \"1\" \"2\" } { 2 2 }\n1 1 0 0 0 0"),
+            "t.nfg:2:12: expected payoff of player 1 at profile 4 (8 payoffs expected), found end of file");
+  EXPECT_EQ(error_of("NFG 1 R \"x\" { \"1\" } { 2 }\n1 2\n  3"),
+            "t.nfg:3:3: unexpected '3' after the payoffs");
+}
+
 // Issue 10, items 13 and 14: a UTF-8 byte order mark is accepted (YAML accepts it too);
 // 1e309 and a million-digit number are refused at their line and column, the number cut.
 TEST(Nfg, ByteOrderMarkAndNumbersBeyondDouble) {

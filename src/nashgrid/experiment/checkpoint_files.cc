@@ -30,8 +30,9 @@ void CheckpointFiles::restore(TrainingRun& run) {
     throw InputError({state_.string(), 0, 0, "--resume"},
                      "no checkpoint here (was the run started with --checkpoint-every?)");
   std::string text = read_file(state_);
+  const std::size_t history_at = text.size();
   if (std::filesystem::exists(history_)) text += read_file(history_, std::size_t{1} << 40);
-  run.restore(text, state_.string());
+  run.restore(text, state_.string(), history_at, history_.string());
   // From here on the history holds exactly the restored records, and saves append to it.
   write_file_atomically(history_, run.history_since(0, 0));
   started_ = true;

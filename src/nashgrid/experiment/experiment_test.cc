@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -337,6 +338,54 @@ TEST(Training, CheckpointFilesAppendTheHistoryAndResumeExactly) {
   files.remove();
   EXPECT_FALSE(std::filesystem::exists(dir / "checkpoint.ckpt"));
   EXPECT_FALSE(std::filesystem::exists(dir / "checkpoint.history"));
+  std::filesystem::remove_all(dir);
+}
+
+// Issue 10, item 12: a damaged checkpoint is refused at the file, line and column of the bad
+// item, in the state file or in the history file (they are read as one text).
+TEST(Training, DamagedCheckpointNamesFileLineAndColumn) {
+  auto g = test_games::corridor_game(3, 3, Rational(9, 10));
+  auto exact = exact_reference(g, {});
+  auto c = small_config(Algorithm::kNashQ, 6000, 0.7);
+  c.metrics_every = 250;
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("nashgrid-ckdamage-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  // Replaces the token after `tag` in `file` with "x1"; returns where it started.
+  const auto damage = [&](const std::filesystem::path& file, const std::string& tag) {
+    {
+      TrainingRun run(g, c, &exact);
+      CheckpointFiles files(dir);
+      run.advance(2000);
+      files.save(run);
+    }
+    std::string text = read_file(file);
+    const std::size_t at = text.find(tag) + tag.size() + 1;
+    text.replace(at, text.find_first_of(" \n", at) - at, "x1");
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << text;
+    const std::size_t nl = text.rfind('\n', at - 1);
+    return SourceLocation{file.string(),
+                          static_cast<int>(std::count(text.begin(), text.begin() + at, '\n')) + 1,
+                          static_cast<int>(at - (nl == std::string::npos ? 0 : nl + 1)) + 1, ""};
+  };
+  for (const auto& [file, tag] : {std::pair{dir / "checkpoint.ckpt", std::string("#counters")},
+                                  std::pair{dir / "checkpoint.history", std::string("#chunk")}}) {
+    const SourceLocation want = damage(file, tag);
+    ASSERT_GT(want.line, 1) << file;  // a line and a column that are not trivially 1
+    ASSERT_GT(want.column, 1) << file;
+    TrainingRun run(g, c, &exact);
+    CheckpointFiles files(dir);
+    try {
+      files.restore(run);
+      ADD_FAILURE() << "no error for " << file;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().file, want.file) << e.what();
+      EXPECT_EQ(e.where().line, want.line) << e.what();
+      EXPECT_EQ(e.where().column, want.column) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad integer 'x1'"), std::string::npos) << e.what();
+    }
+  }
   std::filesystem::remove_all(dir);
 }
 

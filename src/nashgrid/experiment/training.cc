@@ -462,7 +462,8 @@ std::string TrainingRun::history_since(std::size_t episodes_from, std::size_t re
 
 std::string TrainingRun::checkpoint() const { return checkpoint_state() + history_since(0, 0); }
 
-void TrainingRun::restore(const std::string& text, const std::string& source) {
+void TrainingRun::restore(const std::string& text, const std::string& source, std::size_t history_at,
+                          const std::string& history_source) {
   {
     // A checkpoint of another format version: say so instead of "damaged".
     const std::string_view all(text);
@@ -473,11 +474,11 @@ void TrainingRun::restore(const std::string& text, const std::string& source) {
                                                std::string(head.substr(1, 48)) + "; this one reads " +
                                                kMagic + "): run the training again without --resume");
   }
-  StateReader r(text, source);
+  StateReader r(text, source, history_at, history_source);
   r.tag(kMagic);
   r.tag("identity");
   const std::uint64_t n_words = r.u64();
-  if (n_words > 1000) throw InputError({source, 0, 0, "identity"}, "bad checkpoint: too many identity words");
+  if (n_words > 1000) throw InputError(r.where("identity"), "bad checkpoint: too many identity words");
   std::vector<std::string> was;
   for (std::uint64_t i = 0; i < n_words; ++i) was.push_back(r.str());
   if (const auto now = identity(); was != now)
@@ -491,7 +492,7 @@ void TrainingRun::restore(const std::string& text, const std::string& source) {
   episodes_done_ = r.i64();
   auto s = r.i64();
   if (s < 0 || s >= game_->num_states() || game_->is_terminal(static_cast<StateId>(s)))
-    throw InputError({source, 0, 0, "counters"}, "bad state in checkpoint");
+    throw InputError(r.where("counters"), "bad state in checkpoint");
   state_ = static_cast<StateId>(s);
   discount_power_ = r.f64();
   r.f64s(returns_);
@@ -503,7 +504,7 @@ void TrainingRun::restore(const std::string& text, const std::string& source) {
   r.tag("records");
   const std::uint64_t want_episodes = r.u64(), want_records = r.u64();
   if (want_episodes > text.size() || want_records > text.size())
-    throw InputError({source, 0, 0, "records"}, "checkpoint is damaged: impossible record count");
+    throw InputError(r.where("records"), "checkpoint is damaged: impossible record count");
   r.tag("learner");
   learner_->load(r);
   r.tag("end");
@@ -518,7 +519,7 @@ void TrainingRun::restore(const std::string& text, const std::string& source) {
     r.tag("chunk");
     const std::uint64_t e0 = r.u64(), ne = r.u64(), c0 = r.u64(), nc = r.u64();
     if (e0 != episodes_.size() || c0 != checkpoints_.size() || ne > text.size() || nc > text.size())
-      throw InputError({source, 0, 0, "chunk"}, "checkpoint history is damaged: records out of order");
+      throw InputError(r.where("chunk"), "checkpoint history is damaged: records out of order");
     for (std::uint64_t i = 0; i < ne; ++i) {
       EpisodeRecord e;
       e.episode = r.i64();
@@ -550,7 +551,7 @@ void TrainingRun::restore(const std::string& text, const std::string& source) {
     }
   }
   if (episodes_.size() != want_episodes || checkpoints_.size() != want_records)
-    throw InputError({source, 0, 0, "records"},
+    throw InputError(r.where("records"),
                      "checkpoint history is incomplete: " + std::to_string(episodes_.size()) + " of " +
                          std::to_string(want_episodes) + " episodes, " + std::to_string(checkpoints_.size()) +
                          " of " + std::to_string(want_records) + " metric records");

@@ -149,7 +149,8 @@ class TrainingRun {
   std::size_t metric_records() const { return checkpoints_.size(); }
   // Restores a checkpoint (the state followed by its history chunks) of a run with the same
   // game and config; throws InputError naming `source` otherwise.
-  void restore(const std::string& text, const std::string& source);
+  void restore(const std::string& text, const std::string& source, std::size_t history_at = std::string::npos,
+               const std::string& history_source = "");
   // Final metrics and NashConv; call once done(). Moves the records out: the run is over.
   TrainingResult finish();
 

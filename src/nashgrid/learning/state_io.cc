@@ -1,10 +1,12 @@
 #include "nashgrid/learning/state_io.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/text.h"
 
 namespace nashgrid {
 
@@ -45,19 +47,31 @@ void StateWriter::str(std::string_view s) {
   out_ += s;
 }
 
-StateReader::StateReader(std::string text, std::string source)
-    : text_(std::move(text)), source_(std::move(source)) {}
+StateReader::StateReader(std::string text, std::string source, std::size_t second_at,
+                         std::string second_source)
+    : text_(std::move(text)),
+      source_(std::move(source)),
+      second_source_(std::move(second_source)),
+      second_at_(second_at) {}
+
+SourceLocation StateReader::where(const std::string& field) const {
+  const std::size_t at = std::min(last_, text_.size());
+  const std::string_view all(text_);
+  if (second_at_ <= at && second_at_ <= text_.size()) {
+    const LineColumn lc = line_column(all.substr(second_at_), at - second_at_);
+    return {second_source_, lc.line, lc.column, field};
+  }
+  const LineColumn lc = line_column(all, at);
+  return {source_, lc.line, lc.column, field};
+}
 
 void StateReader::fail(const std::string& what) const {
-  // Line of the current position, for the message.
-  int line = 1;
-  for (std::size_t i = 0; i < pos_ && i < text_.size(); ++i) line += text_[i] == '\n';
-  throw InputError({source_, line, 0, ""}, "checkpoint is damaged or from another run: " + what);
+  throw InputError(where(), "checkpoint is damaged or from another run: " + what);
 }
 
 std::string_view StateReader::token() {
   while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\n')) ++pos_;
-  std::size_t start = pos_;
+  std::size_t start = last_ = pos_;
   while (pos_ < text_.size() && text_[pos_] != ' ' && text_[pos_] != '\n') ++pos_;
   if (start == pos_) fail("unexpected end of file");
   return std::string_view(text_).substr(start, pos_ - start);

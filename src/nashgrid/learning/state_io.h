@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "nashgrid/core/error.h"
+
 namespace nashgrid {
 
 class StateWriter {
@@ -30,8 +32,12 @@ class StateWriter {
 
 class StateReader {
  public:
-  // `source` names the file in error messages.
-  StateReader(std::string text, std::string source);
+  // `source` names the file in error messages. A text made of two files (a checkpoint's state
+  // and its history) names the second, `second_source`, from byte `second_at` on.
+  StateReader(std::string text, std::string source, std::size_t second_at = std::string::npos,
+              std::string second_source = "");
+  // Where the last item read starts (file, line, column), with `field`: for errors of callers.
+  SourceLocation where(const std::string& field = "") const;
   void tag(std::string_view name);
   std::uint64_t u64();
   std::int64_t i64();
@@ -47,8 +53,9 @@ class StateReader {
   std::string_view token();
   [[noreturn]] void fail(const std::string& what) const;
   std::string text_;
-  std::string source_;
-  std::size_t pos_ = 0;
+  std::string source_, second_source_;
+  std::size_t second_at_;
+  std::size_t pos_ = 0, last_ = 0;  // last_: start of the last token
 };
 
 }  // namespace nashgrid

@@ -15,6 +15,7 @@
 
 #include "nashgrid/cli/command.h"
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/text.h"
 #include "nashgrid/equilibrium/bimatrix.h"
 #include "nashgrid/equilibrium/lemke_howson.h"
 #include "nashgrid/equilibrium/linear_programs.h"
@@ -43,6 +44,7 @@ struct SolveArgs {
 // One solved game, already formatted.
 struct Outcome {
   std::string file, error, text;
+  SourceLocation where;  // of the error, when known
   nlohmann::json json;
 };
 
@@ -53,20 +55,7 @@ nlohmann::json jnum(const Rational& v) { return to_string(v); }
 
 // Without --exact, games read from a file (exact numbers) are still solved exactly by the
 // two-player methods, and the results rounded once to the nearest double: correct to the
-// last digit, unlike a floating-point solve.
-std::vector<Equilibrium<double>> rounded(const std::vector<Equilibrium<Rational>>& eqs) {
-  std::vector<Equilibrium<double>> out;
-  for (const auto& e : eqs) {
-    Equilibrium<double> d;
-    for (const auto& s : e.strategies) {
-      d.strategies.emplace_back();
-      for (const auto& v : s) d.strategies.back().push_back(nearest_double(v));
-    }
-    for (const auto& v : e.payoffs) d.payoffs.push_back(nearest_double(v));
-    out.push_back(std::move(d));
-  }
-  return out;
-}
+// last digit, unlike a floating-point solve (nearest_doubles).
 
 template <class T>
 void add_profiles(const std::vector<Equilibrium<T>>& eqs, const char* tag, Outcome& out) {
@@ -170,14 +159,14 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
       if (a.exact)
         add_profiles(eqs, "NE", out);
       else
-        add_profiles(rounded(eqs), "NE", out);
+        add_profiles(nearest_doubles(eqs), "NE", out);
     } else if (m == "support") {
       if (g.num_players() == 2) {
         const auto b = to_bimatrix(g);
         if (a.exact)
           add_profiles(support_enumeration(b), "NE", out);
         else
-          add_profiles(rounded(support_enumeration(b)), "NE", out);
+          add_profiles(nearest_doubles(support_enumeration(b)), "NE", out);
       } else {
         if (a.exact)
           throw InputError(SourceLocation{file, 0, 0, "--exact"},
@@ -214,7 +203,7 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
       if (a.exact)
         add_profiles(pure_equilibria(g), "NE", out);
       else
-        add_profiles(rounded(pure_equilibria(g)), "NE", out);
+        add_profiles(nearest_doubles(pure_equilibria(g)), "NE", out);
     } else if (m == "minimax") {
       two_players(g, file, m);
       const auto z = solve_zero_sum(gd);
@@ -236,6 +225,7 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
     }
   } catch (const InputError& e) {
     out.error = e.what();
+    out.where = e.where();
     if (e.where().file.empty()) out.error = file + ": " + out.error;
   } catch (const ResourceLimitError& e) {
     out.error = file + ": " + e.what() + " (raise --max-memory)";
@@ -277,6 +267,9 @@ void run(const SolveArgs& a) {
   worker();
   for (auto& t : pool) t.join();
 
+  // Each bad file is one line on stderr. stdout holds results only: one game's error leaves it
+  // empty; with many games, a failed one's section (text) says so, and its JSON entry is
+  // {"file", "error", "line", "column", "field"} (the last three when known).
   const bool many = files.size() > 1;
   std::string text;
   nlohmann::json all = nlohmann::json::array();
@@ -284,23 +277,27 @@ void run(const SolveArgs& a) {
   for (const auto& r : results) {
     if (!r.error.empty()) {
       ++failed;
-      std::cerr << "nashgrid: error: " << r.error << "\n";
+      std::cerr << "nashgrid: error: " << escape_control(r.error) << "\n";
     }
     if (a.format == "json") {
       nlohmann::json j = r.json;
-      if (!r.error.empty()) j = {{"file", r.file}, {"error", r.error}};
+      if (!r.error.empty()) {
+        j = {{"file", r.file}, {"error", r.error}};
+        if (r.where.line > 0) j["line"] = r.where.line;
+        if (r.where.column > 0) j["column"] = r.where.column;
+        if (!r.where.field.empty()) j["field"] = r.where.field;
+      }
       if (!many) j.erase("file");
       all.push_back(j);
     } else {
       if (many) text += "# " + r.file + "\n";
-      text += r.error.empty() ? r.text : "# error: " + r.error + "\n";
+      text += r.error.empty() ? r.text : many ? "# not solved (the error is on stderr)\n" : "";
     }
   }
+  if (failed > 0 && !many) throw ReportedFailure();
   if (a.format == "json") text = (many ? all.dump(2) : all[0].dump(2)) + "\n";
   emit(text);
-  if (failed > 0)
-    throw InputError(SourceLocation{}, std::to_string(failed) + " of " + std::to_string(files.size()) +
-                                           " game file(s) could not be solved (see above)");
+  if (failed > 0) throw ReportedFailure();
 }
 
 const bool registered = register_command(60, "solve", [](CLI::App& app) {

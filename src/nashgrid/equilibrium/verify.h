@@ -44,10 +44,7 @@ StrategyProfile<T> deviation_payoffs(const NormalFormGame<T>& game, const Strate
         if (q != p) others *= s[q][a[q]];
       if (others != 0) dev[p][a[p]] += others * game.payoff(k, p);
     }
-    for (int p = n; p-- > 0;) {  // next profile, last player fastest
-      if (++a[p] < game.num_actions(p)) break;
-      a[p] = 0;
-    }
+    game.next_profile(a);
   }
   return dev;
 }
@@ -96,5 +93,18 @@ bool is_nash(const NormalFormGame<double>& game, const StrategyProfile<double>& 
 bool is_nash(const Bimatrix<double>& game, const StrategyProfile<double>& s, double tol);
 // Exact: probability vectors and zero regret.
 bool is_nash(const NormalFormGame<Rational>& game, const StrategyProfile<Rational>& s);
+
+// True when every player plays one action with probability 1.
+template <class T>
+bool is_pure(const Equilibrium<T>& e) {
+  for (const auto& st : e.strategies)
+    for (const auto& x : st)
+      if (x != T(0) && x != T(1)) return false;
+  return true;
+}
+
+// Each exact number rounded once to the nearest double (correct to the last digit, unlike
+// a solve in doubles).
+std::vector<Equilibrium<double>> nearest_doubles(const std::vector<Equilibrium<Rational>>& eqs);
 
 }  // namespace nashgrid

@@ -27,6 +27,7 @@ struct Analysis {
   std::vector<FoundEquilibrium> found;
   std::vector<StateId> states;
   std::string search_note;
+  SelectionFallback fallback;
   std::vector<std::string> failed;  // rules that reached no fixed point, as the command reports them
 
   Analysis(GamePtr g, std::string name, const std::string& selection)
@@ -47,6 +48,7 @@ struct Analysis {
     a.states = states;
     a.found = found;
     a.search_note = search_note;
+    a.fallback = fallback;
     return a;
   }
 
@@ -68,6 +70,7 @@ struct Analysis {
 // The default search (every rule: a solve and a certificate each) only up to this many states,
 // as cli/cmd_analyze.cc.
 constexpr StateId kDefaultSearchStates = 20000;
+constexpr std::size_t kBigGameFallbackRules = 2;
 
 std::shared_ptr<Analysis> analyze(GamePtr game, const std::string& scenario, const std::string& selection,
                                   bool selection_given, const std::vector<std::string>& state_labels,
@@ -87,7 +90,7 @@ std::shared_ptr<Analysis> analyze(GamePtr game, const std::string& scenario, con
   }
   if (a->states.empty()) a->states.push_back(g.start_state());
   const auto rules = default_selection_rules(g);
-  const std::string& name = a->rule.name();
+  const std::string name = a->rule.name();
   bool run_search = !search.is_none() && search.cast<bool>();
   if (!search.is_none() && !search.cast<bool>())
     a->search_note = "Selection-rule search: off (--no-search; --search runs all " +
@@ -112,20 +115,26 @@ std::shared_ptr<Analysis> analyze(GamePtr game, const std::string& scenario, con
       if (PyErr_CheckSignals() != 0) interrupted = true;
       return !interrupted;
     };
-    a->vi = nash_value_iteration(g, vo);
+    // The analyzed rule as the command chooses it (the default one, or the next certified).
+    AnalyzedRuleOptions ao;
+    ao.fallback = !selection_given;
+    ao.search_follows = run_search;
+    ao.limit = g.num_states() > kDefaultSearchStates && !run_search ? kBigGameFallbackRules : 0;
+    ao.limit_reason = "on a game of more than " + std::to_string(kDefaultSearchStates) + " states";
+    AnalyzedRule ar = analyze_rule(g, a->rule, vo, ao);
     if (!interrupted) {
-      a->cert = certify(g, a->vi.policy);
+      if (run_search) a->found = find_equilibria(g, rules, vo, {}, ar.known());
+      a->fallback = selection_fallback(g, ar);
+      a->rule = ar.chosen().rule;
+      a->vi = std::move(ar.chosen().vi);
+      a->cert = std::move(*ar.chosen().certificate);
       a->nc = nash_conv(g, to_double(g, a->cert.policy));
-      if (run_search) {
-        KnownRuleResult known{name, &a->vi, &a->cert};
-        a->found = find_equilibria(g, rules, vo, {}, &known);
-      }
     }
   }
   if (interrupted) throw py::error_already_set();
   if (!a->vi.converged) a->failed.push_back("rule " + name + ": " + a->vi.describe(g));
   for (const auto& f : a->found)
-    if (!f.converged && f.rules.front() != name)
+    if (!f.converged && f.rules.front() != a->rule.name())
       a->failed.push_back("rule " + f.rules.front() + ": " + f.outcome_text);
   return a;
 }

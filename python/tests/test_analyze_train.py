@@ -214,3 +214,14 @@ def test_train_three_robots():
     assert r.returns.shape[1] == 3
     assert r.q.shape == (r.game.total_joint_actions, 3)
     assert r.steps == 2000
+
+
+def test_analyze_falls_back_like_the_command():
+    # Issue 9's open 5x5 room: the default rule first:0 reaches no fixed point; without a
+    # selection both the command and nashgrid.analyze analyze the next certified rule.
+    room = os.path.join(HERE, "..", "..", "tests", "data", "scenarios", "room-5x5.yaml")
+    with pytest.warns(RuntimeWarning, match="first:0"):
+        a = nashgrid.analyze(room)
+    assert a.selection != "first:0" and a.converged
+    assert a.json(exact=True) == run_cli("analyze", room, "--format", "json", "--exact").stdout
+    assert json.loads(a.json())["selection_fallback"]["rule"] == "first:0"

@@ -49,6 +49,60 @@ std::vector<SelectionRule> fallback_selection_rules(const StochasticGame& game, 
   return by_payoff;
 }
 
+std::vector<KnownRuleResult> AnalyzedRule::known() const {
+  std::vector<KnownRuleResult> out;
+  for (const RuleRun& r : runs)
+    out.push_back({r.rule.name(), &r.vi, r.certificate ? &*r.certificate : nullptr});
+  return out;
+}
+
+AnalyzedRule analyze_rule(const StochasticGame& game, const SelectionRule& rule,
+                          const NashValueIterationOptions& base, const AnalyzedRuleOptions& options) {
+  using Outcome = NashValueIterationResult::Outcome;
+  AnalyzedRule out;
+  auto solve = [&](const SelectionRule& r) -> RuleRun& {
+    if (options.before_rule) options.before_rule(r);
+    NashValueIterationOptions opt = base;
+    opt.selection = r;
+    out.runs.push_back({r, nash_value_iteration(game, opt), std::nullopt});
+    RuleRun& run = out.runs.back();
+    if (run.vi.outcome == Outcome::kStopped) out.stopped = true;
+    if (run.vi.converged) run.certificate.emplace(certify(game, run.vi.policy, 1e-9, options.threads));
+    return run;
+  };
+  solve(rule);
+  if (!out.runs[0].vi.converged && options.fallback && !out.stopped) {
+    std::optional<std::size_t> approximate;
+    for (const SelectionRule& r : fallback_selection_rules(game, rule, options.limit)) {
+      RuleRun& run = solve(r);
+      out.tried.push_back(r.name());
+      if (out.stopped) break;
+      if (run.vi.converged && run.certificate->status == Certificate::Status::kExact) {
+        out.analyzed = out.runs.size() - 1;
+        break;
+      }
+      if (run.vi.converged && run.certificate->certified()) {
+        if (!approximate) approximate = out.runs.size() - 1;
+        if (!options.search_follows) break;  // an epsilon bound will do: no more rules solved
+        continue;
+      }
+      if (!options.search_follows) out.runs.pop_back();  // only its name is kept
+    }
+    if (out.analyzed == 0 && approximate) out.analyzed = *approximate;
+    const std::string which =
+        options.search_follows ? "the first with an exact certificate, else the first with an epsilon bound"
+                               : "the first with a certificate";
+    out.note = options.limit > 0
+                   ? options.limit_reason + " at most " + std::to_string(options.limit) +
+                         " more rules are tried, " + which + " is analyzed; --selection RULE picks one"
+                   : "the other rules are tried in turn, " + which + " is analyzed";
+  }
+  RuleRun& chosen = out.chosen();
+  if (!chosen.certificate && !out.stopped)
+    chosen.certificate.emplace(certify(game, chosen.vi.policy, 1e-9, options.threads));
+  return out;
+}
+
 std::vector<StateId> reachable_states(const StochasticGame& game, const ExactPolicy& policy, StateId from) {
   std::vector<char> seen(game.num_states(), 0);
   std::vector<StateId> order{from}, stack{from};

@@ -4,7 +4,9 @@
 // Sec. 5) show grid game 2 has three; which one a learner reaches depends on such rules.
 #pragma once
 
+#include <deque>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +63,37 @@ std::vector<FoundEquilibrium> find_equilibria(const StochasticGame& game,
                                               const NashValueIterationOptions& base,
                                               const std::function<void(const SelectionRule&)>& before_rule,
                                               const std::vector<KnownRuleResult>& known);
+
+// The analyzed rule of `nashgrid analyze` (and nashgrid.analyze): the requested rule, and, when
+// it is the default and reaches no fixed point, the next rules (fallback_selection_rules) until
+// one reaches a fixed point with an exact certificate (or, unless every rule is to be solved
+// anyway for the search, one with an epsilon bound).
+struct RuleRun {
+  SelectionRule rule;
+  NashValueIterationResult vi;
+  std::optional<Certificate> certificate;  // rules that converged, and the analyzed one
+};
+struct AnalyzedRule {
+  std::deque<RuleRun> runs;        // runs[0]: the requested rule; then the fallback runs kept
+  std::size_t analyzed = 0;        // index into runs
+  std::vector<std::string> tried;  // the fallback rules tried after runs[0], in order
+  std::string note;                // how they were chosen and bounded (when any were tried)
+  bool stopped = false;            // on_sweep asked to stop: nothing certified after that
+  const RuleRun& chosen() const { return runs[analyzed]; }
+  RuleRun& chosen() { return runs[analyzed]; }
+  // Every run kept, for find_equilibria (not solved again).
+  std::vector<KnownRuleResult> known() const;
+};
+struct AnalyzedRuleOptions {
+  bool fallback = false;        // the rule is the default one (no --selection)
+  bool search_follows = false;  // every rule will be solved anyway: keep the runs, prefer exact
+  std::size_t limit = 0;        // at most this many fallback rules (0: all)
+  std::string limit_reason;     // said in the note when limited ("on a game of more than N states")
+  int threads = 1;              // of the certificates
+  std::function<void(const SelectionRule&)> before_rule;
+};
+AnalyzedRule analyze_rule(const StochasticGame& game, const SelectionRule& rule,
+                          const NashValueIterationOptions& base, const AnalyzedRuleOptions& options);
 
 // States reachable from `from` when the exact profile is played (from included).
 std::vector<StateId> reachable_states(const StochasticGame& game, const ExactPolicy& policy, StateId from);

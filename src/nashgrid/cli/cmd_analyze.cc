@@ -18,10 +18,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <deque>
 #include <iostream>
 #include <memory>
-#include <optional>
 
 #include "nashgrid/cli/command.h"
 #include "nashgrid/cli/scenario_args.h"
@@ -219,76 +217,26 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
                     std::to_string(rules.size()) + " rules)";
     else
       run_search = true;
-    // Every rule solved, in the order solved; tried[0] is the requested (or default) rule.
-    struct Tried {
-      SelectionRule rule;
-      NashValueIterationResult vi;
-      std::optional<Certificate> cert;
-    };
-    std::deque<Tried> tried;
-    auto solve = [&](const SelectionRule& r) -> Tried& {
-      progress.start_rule(r.name());
-      NashValueIterationOptions opt = vo;
-      opt.selection = r;
-      tried.push_back({r, nash_value_iteration(g, opt), std::nullopt});
-      Tried& t = tried.back();
-      if (t.vi.converged) t.cert.emplace(certify(g, t.vi.policy, 1e-9, o->threads));
-      return t;
-    };
-    Tried* chosen = &solve(rule);
     // Without --selection, a default rule that reaches no fixed point is not the answer: the next
-    // rules are tried (all of them on small games, a few on big ones) and the first one that
-    // reaches a fixed point with an exact certificate is analyzed instead, else the first with
-    // an epsilon bound. Where the search runs, every rule is solved anyway: the tries are its.
-    std::string fallback_note;
-    std::vector<std::string> dropped;  // failed rules not kept for the search, in the order tried
-    if (!chosen->vi.converged && selection->count() == 0) {
-      const std::size_t limit = big && !run_search ? kBigGameFallbackRules : 0;
-      Tried* approximate = nullptr;
-      for (const SelectionRule& r : fallback_selection_rules(g, rule, limit)) {
-        Tried& t = solve(r);
-        if (t.vi.converged && t.cert->status == Certificate::Status::kExact) {
-          chosen = &t;
-          break;
-        }
-        if (t.vi.converged && t.cert->certified()) {
-          if (!approximate) approximate = &t;
-          if (!run_search) break;  // an epsilon bound will do: no more rules solved for an exact one
-          continue;
-        }
-        if (!run_search) {  // only its name is kept
-          dropped.push_back(t.rule.name());
-          tried.pop_back();
-        }
-      }
-      if (chosen == &tried.front() && approximate) chosen = approximate;
-      const std::string which =
-          run_search ? "the first with an exact certificate, else the first with an epsilon bound"
-                     : "the first with a certificate";
-      fallback_note = limit > 0
-                          ? "on a game of more than " + std::to_string(kDefaultSearchStates) +
-                                " states at most " + std::to_string(kBigGameFallbackRules) +
-                                " more rules are tried, " + which + " is analyzed; --selection RULE picks one"
-                          : "the other rules are tried in turn, " + which + " is analyzed";
-    }
-    if (!chosen->cert) chosen->cert.emplace(certify(g, chosen->vi.policy, 1e-9, o->threads));
-    NashValueIterationResult& vi = chosen->vi;
-    const Certificate& cert = *chosen->cert;
-    const SelectionRule& analyzed = chosen->rule;
+    // rules are tried (all of them on small games, a few on big ones; see analyze_rule).
+    AnalyzedRuleOptions ao;
+    ao.fallback = selection->count() == 0;
+    ao.search_follows = run_search;
+    ao.limit = big && !run_search ? kBigGameFallbackRules : 0;
+    ao.limit_reason = "on a game of more than " + std::to_string(kDefaultSearchStates) + " states";
+    ao.threads = o->threads;
+    ao.before_rule = [&progress](const SelectionRule& r) { progress.start_rule(r.name()); };
+    AnalyzedRule ar = analyze_rule(g, rule, vo, ao);
+    NashValueIterationResult& vi = ar.chosen().vi;
+    const Certificate& cert = *ar.chosen().certificate;
+    const SelectionRule& analyzed = ar.chosen().rule;
     AnalysisReport a;
     a.scenario = o->scenario.scenario;
     a.game = &g;
     a.vi = &vi;
     a.cert = &cert;
     a.selection = analyzed.name();
-    if (tried.size() > 1 || !dropped.empty()) {
-      a.fallback.rule = rule.name();
-      a.fallback.outcome = tried.front().vi.describe(g);
-      a.fallback.tried = dropped;
-      for (std::size_t i = 1; i < tried.size(); ++i) a.fallback.tried.push_back(tried[i].rule.name());
-      a.fallback.note = fallback_note;
-      a.fallback.found = chosen != &tried.front();
-    }
+    a.fallback = selection_fallback(g, ar);
     if (big && cert.status == Certificate::Status::kExact) {
       // Proven exactly: no deviation gains anything (one-shot deviation principle), so the
       // NashConv is 0 without the three evaluations in doubles a big game would cost.
@@ -316,10 +264,7 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
     if (a.states.empty()) a.states.push_back(g.start_state());
     a.search_note = search_note;
     if (run_search) {
-      std::vector<KnownRuleResult> known;
-      for (const Tried& t : tried) known.push_back({t.rule.name(), &t.vi, t.cert ? &*t.cert : nullptr});
-      a.found = find_equilibria(
-          g, rules, vo, [&progress](const SelectionRule& r) { progress.start_rule(r.name()); }, known);
+      a.found = find_equilibria(g, rules, vo, ao.before_rule, ar.known());
     }
     progress.clear();
     if (o->compare)
@@ -333,7 +278,7 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
         std::cerr << "nashgrid: analyze: no selection rule reached a certified fixed point (tried "
                   << rule.name();
         for (const auto& name : a.fallback.tried) std::cerr << ", " << name;
-        std::cerr << "; " << fallback_note << ") (exit code 3); --max-iterations raises the budget\n";
+        std::cerr << "; " << a.fallback.note << ") (exit code 3); --max-iterations raises the budget\n";
       } else {
         std::cerr << "nashgrid: analyze: the selection rule reached no fixed point (exit code 3); "
                      "--max-iterations raises the budget, --selection picks another rule\n";

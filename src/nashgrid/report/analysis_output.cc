@@ -406,6 +406,17 @@ std::string render_text_impl(const AnalysisReport& a) {
 
 }  // namespace
 
+SelectionFallback selection_fallback(const StochasticGame& game, const AnalyzedRule& ar) {
+  SelectionFallback f;
+  if (ar.tried.empty()) return f;
+  f.rule = ar.runs.front().rule.name();
+  f.outcome = ar.runs.front().vi.describe(game);
+  f.tried = ar.tried;
+  f.note = ar.note;
+  f.found = ar.analyzed != 0;
+  return f;
+}
+
 std::string analysis_text(const AnalysisReport& a) { return render_text_impl(a); }
 
 std::string analysis_json(const AnalysisReport& a, bool exact) {

@@ -27,6 +27,9 @@ struct SelectionFallback {
   bool found = false;              // one of `tried` reached a certified fixed point: analyzed
 };
 
+// What analyze_rule did, for the report (rule empty when no fallback rule was tried).
+SelectionFallback selection_fallback(const StochasticGame& game, const AnalyzedRule& ar);
+
 // What one analysis computed; the pointers must outlive the rendering.
 struct AnalysisReport {
   std::string scenario;

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <string>
 
+#include "nashgrid/core/distributed.h"
 #include "nashgrid/core/error.h"
 
 namespace nashgrid {
@@ -52,6 +53,7 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 
 void write_file_atomically_in_pieces(const std::filesystem::path& path,
                                      const std::function<void(const PieceWriter&)>& produce) {
+  if (world().rank() != 0) return;  // under mpirun every rank holds the result; rank 0 writes it
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);  // through links
@@ -111,6 +113,7 @@ void write_file_atomically_in_pieces(const std::filesystem::path& path,
 }
 
 void append_file_durably(const std::filesystem::path& path, std::string_view content) {
+  if (world().rank() != 0) return;
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | O_APPEND, 0644);
   if (fd < 0) throw IoError("cannot append to '" + path.string() + "': " + std::strerror(errno));
   if (!write_all(fd, content)) {

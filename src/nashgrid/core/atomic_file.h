@@ -1,5 +1,6 @@
 // Outputs are written atomically: into a temporary file beside the target, flushed, then
-// renamed over it, so a reader (or a killed run) never sees half a file.
+// renamed over it, so a reader (or a killed run) never sees half a file. Under mpirun only rank 0
+// of world() writes (core/distributed.h): the other ranks hold the same results.
 #pragma once
 
 #include <cstddef>

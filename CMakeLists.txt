@@ -84,6 +84,15 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# Many machines (docs/scaling.md): `mpirun -np K nashgrid ...` shares analyze, sweep and
+# experiment over K ranks. The MPI build is a second command, nashgrid-mpi, linked with Open MPI
+# (Debian ships it shared only); the static nashgrid starts it in its place under a launcher.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C interface only: no libmpi_cxx
+find_package(MPI COMPONENTS CXX QUIET)
+option(NASHGRID_MPI "Build nashgrid-mpi, the command for mpirun / srun (Open MPI)" ${MPI_CXX_FOUND})
+if(NASHGRID_MPI)
+  find_package(MPI COMPONENTS CXX REQUIRED)
+endif()
 
 set(NASHGRID_SRC ${CMAKE_CURRENT_SOURCE_DIR}/src/nashgrid)
 set(NASHGRID_INCLUDE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -96,7 +105,8 @@ set(NASHGRID_LAYERS "")
 function(nashgrid_layer name)
   cmake_parse_arguments(L "" "" "DEPS;PRIVATE_DEPS;INTERNAL" ${ARGN})
   file(GLOB srcs CONFIGURE_DEPENDS ${NASHGRID_SRC}/${name}/*.cc)
-  list(FILTER srcs EXCLUDE REGEX "(_test|_bench)\\.cc$")
+  # *_mpi.cc: the MPI implementation of a layer's interface, in its own library (NASHGRID_MPI)
+  list(FILTER srcs EXCLUDE REGEX "(_test|_bench|_mpi)\\.cc$")
   file(GLOB hdrs CONFIGURE_DEPENDS ${NASHGRID_SRC}/${name}/*.h)
   if(srcs)
     add_library(nashgrid_${name} STATIC ${srcs} ${hdrs})
@@ -159,7 +169,7 @@ else()
   nashgrid_dep(yaml STATIC yaml-cpp SHARED yaml-cpp)
 endif()
 
-nashgrid_layer(core DEPS nashgrid_dep_gmp)
+nashgrid_layer(core DEPS nashgrid_dep_gmp INTERNAL distributed_mpi.h)
 nashgrid_layer(equilibrium DEPS nashgrid_core PRIVATE_DEPS nashgrid_dep_clp
                INTERNAL lex_dictionary.h mask_map.h polytope_form.h lemke_howson_workspace.h vertex_search.h)
 nashgrid_layer(topology DEPS nashgrid_core)
@@ -175,7 +185,7 @@ add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios_data.cc
   COMMENT "Embedding the built-in scenarios" VERBATIM)
 target_sources(nashgrid_scenario PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenarios_data.cc)
 nashgrid_layer(game DEPS nashgrid_scenario)
-nashgrid_layer(analysis DEPS nashgrid_game nashgrid_equilibrium Threads::Threads INTERNAL test_games.h)
+nashgrid_layer(analysis DEPS nashgrid_game nashgrid_equilibrium Threads::Threads INTERNAL test_games.h distributed_sweep.h)
 nashgrid_layer(learning DEPS nashgrid_game nashgrid_equilibrium)
 nashgrid_layer(experiment DEPS nashgrid_learning nashgrid_analysis Threads::Threads
                PRIVATE_DEPS nlohmann_json::nlohmann_json fmt::fmt-header-only)
@@ -198,9 +208,23 @@ set_target_properties(nashgrid_all PROPERTIES EXPORT_NAME nashgrid)
 target_link_libraries(nashgrid_all INTERFACE ${NASHGRID_LAYERS})
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${NASHGRID_SRC}/cli/*.cc)
-list(FILTER cli_srcs EXCLUDE REGEX "_test\\.cc$")
-add_executable(nashgrid ${cli_srcs})
-target_link_libraries(nashgrid PRIVATE nashgrid_all CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt-header-only)
+list(FILTER cli_srcs EXCLUDE REGEX "(_test|/main)\\.cc$")
+# The subcommands, compiled once for nashgrid and nashgrid-mpi (which differ in main.cc only).
+add_library(nashgrid_cli OBJECT ${cli_srcs})
+target_link_libraries(nashgrid_cli PUBLIC nashgrid_all CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt-header-only)
+add_executable(nashgrid ${NASHGRID_SRC}/cli/main.cc)
+target_link_libraries(nashgrid PRIVATE nashgrid_cli)
+if(NASHGRID_MPI)
+  add_library(nashgrid_core_mpi STATIC ${NASHGRID_SRC}/core/distributed_mpi.cc)
+  target_link_libraries(nashgrid_core_mpi PUBLIC nashgrid_core PRIVATE MPI::MPI_CXX)
+  add_executable(nashgrid-mpi ${NASHGRID_SRC}/cli/main.cc)
+  target_compile_definitions(nashgrid-mpi PRIVATE NASHGRID_WITH_MPI=1)
+  target_link_libraries(nashgrid-mpi PRIVATE nashgrid_cli nashgrid_core_mpi)
+  # A dynamic executable: the shared third-party libraries (Debian's archives are not
+  # position-independent); its start-up cost only matters under a launcher, beside MPI_Init.
+  set_target_properties(nashgrid-mpi PROPERTIES NASHGRID_SHARED_DEPS TRUE)
+  install(TARGETS nashgrid-mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 if(NASHGRID_STATIC_COMMAND)
   # libgfortran (under the static LAPACK) calls the POSIX thread functions through weak
   # references, which a static link leaves at address 0 unless something else pulls them in
@@ -297,6 +321,25 @@ if(NASHGRID_TESTS AND NOT NASHGRID_SANITIZE)
                    ${CMAKE_CURRENT_SOURCE_DIR}/docs/equilibrium.md ${CMAKE_CURRENT_SOURCE_DIR}/examples/solve_four_ways.cc)
   add_test(NAME install_and_find_package
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cmake_consumer/check_install.sh ${CMAKE_CURRENT_BINARY_DIR})
+endif()
+
+if(NASHGRID_TESTS AND NASHGRID_MPI AND NOT NASHGRID_SANITIZE AND MPIEXEC_EXECUTABLE)
+  # `mpirun -np 1/2/3 nashgrid ...` against one process, byte for byte (tests/mpi/). Not in the
+  # sanitizer build: Open MPI's start-up leaves ~3,300 allocations that LeakSanitizer reports
+  # at exit (most from its plugins, unloaded by then: "<unknown module>", so no suppression
+  # file can name them); there the partitioned computations run under ASan + UBSan with the
+  # ranks as threads (analysis/distributed_test.cc).
+  set(nashgrid_scen ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/scenarios)
+  function(nashgrid_mpi_test name ranks)
+    add_test(NAME mpi_${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/mpi/same_output.sh $<TARGET_FILE:nashgrid>
+                     ${CMAKE_CURRENT_BINARY_DIR}/mpi/${name} "${ranks}" -- ${ARGN})
+    set_tests_properties(mpi_${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endfunction()
+  nashgrid_mpi_test(analyze_paper_2 "1 2 3" analyze paper-2 -q)
+  nashgrid_mpi_test(analyze_room_4x4 "1 2 3" analyze ${nashgrid_scen}/room-4x4.yaml -q)
+  nashgrid_mpi_test(analyze_room_6x6_json "2 3" analyze ${nashgrid_scen}/room-6x6.yaml -q --format json -o out/analysis.json)
+  nashgrid_mpi_test(analyze_three_robots "2 3" analyze ${nashgrid_scen}/room3-3x3.yaml -q --all-states)
 endif()
 
 if(NASHGRID_BENCH)

@@ -8,6 +8,7 @@ packages=(
   coinor-libclp-dev libgfortran-12-dev
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   lrslib gnuplot-nox
+  libopenmpi-dev openmpi-bin
   pybind11-dev python3-dev python3-numpy python3-pytest python3-typing-extensions python3-cloudpickle python3-venv
   "$@"
 )

@@ -8,6 +8,7 @@
 #include "nashgrid/analysis/exact_linear.h"
 #include "nashgrid/analysis/parallel.h"
 #include "nashgrid/analysis/policy_evaluation.h"
+#include "nashgrid/core/distributed.h"
 #include "nashgrid/core/error.h"
 
 namespace nashgrid {
@@ -48,6 +49,23 @@ struct WorstGain {
       player = p;
       action = a;
     }
+  }
+  // For the other ranks under mpirun: "state player action gain", or "" for none.
+  std::string text() const {
+    return any ? std::to_string(state) + " " + std::to_string(player) + " " + std::to_string(action) + " " +
+                     gain.get_str(62)
+               : std::string();
+  }
+  static WorstGain parse(const std::string& t) {
+    WorstGain w;
+    if (t.empty()) return w;
+    const auto a = t.find(' '), b = t.find(' ', a + 1), c = t.find(' ', b + 1);
+    w.any = true;
+    w.state = static_cast<StateId>(std::stoll(t.substr(0, a)));
+    w.player = std::stoi(t.substr(a + 1, b - a - 1));
+    w.action = std::stoi(t.substr(b + 1, c - b - 1));
+    w.gain.set_str(t.substr(c + 1), 62);
+    return w;
   }
 };
 
@@ -143,11 +161,14 @@ Certificate certify_exact(const StochasticGame& game, ExactPolicy&& policy_in, i
   const ExactPolicy& policy = c.policy;
   c.values = evaluate_policy_exact(game, policy);
   c.state_ok.assign(game.num_states(), 1);
-  const std::size_t S = static_cast<std::size_t>(game.num_states());
+  // Under mpirun each rank checks a block of states [first, S); the verdicts are gathered below.
+  Communicator& ranks = current_communicator();
+  const auto block = block_of(static_cast<std::size_t>(game.num_states()), ranks.rank(), ranks.size());
+  const std::size_t first = block.first, S = block.second;
   constexpr std::size_t kChunk = 2048;
-  const std::size_t chunks = (S + kChunk - 1) / kChunk;
+  const std::size_t chunks = (S - first + kChunk - 1) / kChunk;
   std::vector<WorstGain> worst(chunks);
-  ThreadPool pool(S >= 4 * kChunk ? (threads > 0 ? threads : default_thread_count()) : 1);
+  ThreadPool pool(S - first >= 4 * kChunk ? (threads > 0 ? threads : default_thread_count()) : 1);
   std::vector<GainWorkspace> ws(pool.size());
   // Every successor value enters the checks multiplied by the discount: once per state and
   // player here instead of once per deviation that reaches it.
@@ -163,7 +184,7 @@ Certificate certify_exact(const StochasticGame& game, ExactPolicy&& policy_in, i
   pool.run(chunks, 1, [&](std::size_t lo, std::size_t hi, int w) {
     for (std::size_t chunk = lo; chunk < hi; ++chunk) {
       WorstGain& best = worst[chunk];
-      for (std::size_t i = chunk * kChunk; i < std::min(S, (chunk + 1) * kChunk); ++i) {
+      for (std::size_t i = first + chunk * kChunk; i < std::min(S, first + (chunk + 1) * kChunk); ++i) {
         const auto s = static_cast<StateId>(i);
         if (game.is_terminal(s)) continue;
         ws[w].state_gains(game, policy, c.values, discounted, s);
@@ -180,6 +201,14 @@ Certificate certify_exact(const StochasticGame& game, ExactPolicy&& policy_in, i
   WorstGain all;
   for (const auto& wg : worst)
     if (wg.any) all.offer(wg.gain, wg.state, wg.player, wg.action);
+  if (ranks.size() > 1) {  // every rank's verdicts and worst gain, in state order
+    share_blocks(ranks, c.state_ok);
+    const auto mine = all.text();
+    all = WorstGain();
+    for (const std::string& t : ranks.allgather_strings(mine))
+      if (const WorstGain wg = WorstGain::parse(t); wg.any)
+        all.offer(wg.gain, wg.state, wg.player, wg.action);
+  }
   if (all.any) {
     c.max_gain = all.gain;
     c.worst_state = all.state;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "nashgrid/analysis/distributed_sweep.h"
 #include "nashgrid/analysis/parallel.h"
 #include "nashgrid/core/error.h"
 
@@ -96,7 +97,7 @@ class LevelSweeper {
  public:
   LevelSweeper(const StochasticGame& game, const SweepPlan& plan, const SelectionRule& rule, int threads,
                bool keep_q)
-      : game_(game), plan_(plan), pool_(threads), keep_q_(keep_q) {
+      : game_(game), plan_(plan), pool_(threads), keep_q_(keep_q), share_(game) {
     const int n = game.num_players();
     std::size_t widest = 0;
     for (std::size_t l = 0; l + 1 < plan.level_first.size(); ++l)
@@ -122,9 +123,10 @@ class LevelSweeper {
     for (auto& w : workers_) w.change = 0, w.hash = 0;
     for (std::size_t l = 0; l + 1 < plan_.level_first.size(); ++l) {
       const std::size_t b = plan_.level_first[l], e = plan_.level_first[l + 1];
-      pool_.run(e - b, 64, [&](std::size_t lo, std::size_t hi, int wi) {
+      const std::size_t first = share_.part(e - b).first;  // under mpirun: this rank's block
+      pool_.run(share_.part(e - b).second - first, 64, [&](std::size_t lo, std::size_t hi, int wi) {
         Worker& w = workers_[wi];
-        for (std::size_t k = lo; k < hi; ++k) {
+        for (std::size_t k = first + lo; k < first + hi; ++k) {
           const StateId s = plan_.order[b + k];
           const int J = game_.num_joint_actions(s);
           double* qs = keep_q_ ? q.data() + game_.joint_offset(s) * n : w.q.data();
@@ -158,6 +160,21 @@ class LevelSweeper {
           }
         }
       });
+      // The states the other ranks solved: their values and selections, and their supports
+      // into the oscillation hash.
+      share_.exchange(std::span<const StateId>(plan_.order).subspan(b, e - b), fresh_, policy,
+                      [&](std::size_t k) {
+                        const StateId s = plan_.order[b + k];
+                        if (!codes) return;
+                        const std::uint64_t c = support_code(policy.state_strategies(s), game_, s);
+                        std::uint64_t& old = (*codes)[s];
+                        if (c != old) {
+                          const auto key = static_cast<std::uint64_t>(s) * 0x2545f4914f6cdd1dULL;
+                          workers_[0].hash ^= mix64(key ^ old) ^ mix64(key ^ c);
+                          old = c;
+                          (*last_change)[s] = sweep;
+                        }
+                      });
       pool_.run(e - b, 4096, [&](std::size_t lo, std::size_t hi, int wi) {
         Worker& w = workers_[wi];
         for (std::size_t k = lo; k < hi; ++k) {
@@ -177,6 +194,8 @@ class LevelSweeper {
     }
     return change;
   }
+  // Under mpirun: the Q rows of every state from the rank that solved it.
+  void gather_q(std::vector<double>& q) { share_.gather_q(plan_.order, plan_.level_first, q); }
 
  private:
   struct alignas(64) Worker {
@@ -192,6 +211,7 @@ class LevelSweeper {
   bool keep_q_;
   std::vector<double> fresh_;
   std::vector<Worker> workers_;
+  LevelExchange share_;
 };
 
 // Oscillation: the sweep hashes of the last L + p sweeps repeat with period p >= 2 (not
@@ -400,6 +420,7 @@ NashValueIterationResult nash_value_iteration(const StochasticGame& game,
     }
   }
   if (r.iterations > r.budget) r.iterations = r.budget;
+  if (sweeper && options.keep_q) sweeper->gather_q(r.q);
   return r;
 }
 

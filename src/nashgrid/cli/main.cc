@@ -1,12 +1,21 @@
 // nashgrid: game-theoretic multi-robot motion on grids (see README.md).
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <vector>
 
 #include "nashgrid/cli/command.h"
 #include "nashgrid/core/atomic_file.h"
+#include "nashgrid/core/distributed.h"
+#ifdef NASHGRID_WITH_MPI
+#include "nashgrid/core/distributed_mpi.h"
+#endif
 #include "nashgrid/core/error.h"
 #include "nashgrid/core/interrupt.h"
 #include "nashgrid/core/text.h"
@@ -44,8 +53,87 @@ void emit(const std::string& text, const std::string& path) {
 
 }  // namespace nashgrid::cli
 
+namespace {
+
+using namespace nashgrid;
+
+#ifdef NASHGRID_WITH_MPI
+int error_fd = 2;  // this rank's own stderr, kept when a rank other than 0 is silenced
+
+// A failure that may have happened on this rank alone while the others wait in a collective:
+// said with the rank, then every rank ends (MPI_Abort). On one process: said as usual.
+int failed(int code, const std::string& line, bool every_rank_alike) {
+  if (world().size() > 1 && !every_rank_alike) {
+    const std::string text = "nashgrid (rank " + std::to_string(world().rank()) + " of " +
+                             std::to_string(world().size()) + "): " + line.substr(line.find(' ') + 1) + "\n";
+    if (::write(error_fd, text.data(), text.size()) < 0) {
+    }
+    abort_mpi(code);
+  }
+  std::cerr << line << "\n";
+  return code;
+}
+
+// Ranks other than 0 compute what rank 0 computes (or their share of it) but say nothing:
+// standard output and error go to /dev/null (their files are not written: atomic_file.h).
+void silence_unless_rank_0() {
+  if (world().rank() == 0) return;
+  std::cout.flush();
+  std::fflush(stdout);
+  error_fd = ::dup(2);
+  const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (null >= 0) {
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    ::close(null);
+  }
+}
+#else
+int failed(int code, const std::string& line, bool) {
+  std::cerr << line << "\n";
+  return code;
+}
+
+// Started by mpirun / srun: the MPI build, nashgrid-mpi, beside this command, runs in its
+// place (same process, same arguments), so that a plain run never loads the MPI libraries.
+void hand_over_to_mpi_build(char** argv) {
+  const int k = mpi_launch_size();
+  if (k == 0) return;
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const auto mpi = self.parent_path() / "nashgrid-mpi";
+    ::execv(mpi.c_str(), argv);
+  }
+  if (k == 1) return;  // one rank: the plain command is the same run
+  std::cerr << "nashgrid: error: started by an MPI launcher"
+            << (k > 1 ? " with " + std::to_string(k) + " ranks" : "")
+            << ", but there is no nashgrid-mpi beside this nashgrid (build with -DNASHGRID_MPI=ON and "
+               "Open MPI installed); every rank would run the whole job\n";
+  std::exit(2);
+}
+#endif
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace nashgrid;
+#ifdef NASHGRID_WITH_MPI
+  std::unique_ptr<Communicator> mpi;
+  try {
+    mpi = start_mpi(&argc, &argv);
+  } catch (const Error& e) {
+    std::cerr << "nashgrid: error: " << e.what() << "\n";
+    return 2;
+  }
+  set_world(mpi.get());
+  silence_unless_rank_0();
+#else
+  hand_over_to_mpi_build(argv);
+#endif
+  // The analysis shares its work over the run's ranks from this thread (one process unless
+  // an MPI launcher started it).
+  ScopedCommunicator ranks(world());
   CLI::App app{"nashgrid: Nash equilibria and multi-agent learning for robots on grids"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "nashgrid 0.1.0");
@@ -64,22 +152,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   } catch (const Interrupted& e) {
-    std::cerr << "nashgrid: " << e.what() << "\n";
-    return 128 + e.signal();
+    return failed(128 + e.signal(), std::string("nashgrid: ") + e.what(), true);
   } catch (const InputError& e) {
     // Input bytes in a message (an ESC sequence, a NUL, a newline) are escaped: one line, and
-    // nothing from a file drives the terminal.
-    std::cerr << "nashgrid: error: " << escape_control(e.what()) << "\n";
-    return 2;
+    // nothing from a file drives the terminal. Every rank reads the same input: it fails alike.
+    return failed(2, "nashgrid: error: " + escape_control(e.what()), true);
   } catch (const Error& e) {
-    std::cerr << "nashgrid: error: " << escape_control(e.what()) << "\n";
-    return 2;
+    return failed(2, "nashgrid: error: " + escape_control(e.what()), false);
   } catch (const std::bad_alloc&) {
-    std::cerr << "nashgrid: error: out of memory\n";
-    return 3;
+    return failed(3, "nashgrid: error: out of memory", false);
   } catch (const std::exception& e) {
-    std::cerr << "nashgrid: internal error: " << escape_control(e.what()) << "\n";
-    return 70;
+    return failed(70, "nashgrid: internal error: " + escape_control(e.what()), false);
   }
   // A result that did not reach stdout (a full disk, a closed pipe, /dev/full) is not a success.
   std::cout.flush();

@@ -8,8 +8,8 @@ std::pair<std::size_t, std::size_t> LevelExchange::part(std::size_t count) const
   return block_of(count, comm_.rank(), comm_.size());
 }
 
-void LevelExchange::exchange(std::span<const StateId> level, std::vector<double>& fresh, StationaryPolicy& policy,
-                             const std::function<void(std::size_t)>& foreign) {
+void LevelExchange::exchange(std::span<const StateId> level, std::vector<double>& fresh,
+                             StationaryPolicy& policy, const std::function<void(std::size_t)>& foreign) {
   if (!shared()) return;
   const auto n = static_cast<std::size_t>(game_.num_players());
   const int K = comm_.size();
@@ -30,7 +30,8 @@ void LevelExchange::exchange(std::span<const StateId> level, std::vector<double>
   std::size_t total = 0;
   for (std::size_t c : counts_) total += c;
   all_.resize(total);
-  comm_.allgatherv(std::span<const double>(mine_), std::span<const std::size_t>(counts_), std::span<double>(all_));
+  comm_.allgatherv(std::span<const double>(mine_), std::span<const std::size_t>(counts_),
+                   std::span<double>(all_));
   const double* at = all_.data();
   for (std::size_t k = 0; k < level.size(); ++k) {
     auto st = policy.state_strategies(level[k]);
@@ -65,11 +66,13 @@ void LevelExchange::gather_q(std::span<const StateId> order, std::span<const std
   for (int r = 0; r < K; ++r)
     for (StateId s : states[r]) counts_[r] += width(s);
   mine_.clear();
-  for (StateId s : states[comm_.rank()]) mine_.insert(mine_.end(), row(s), row(s) + static_cast<std::ptrdiff_t>(width(s)));
+  for (StateId s : states[comm_.rank()])
+    mine_.insert(mine_.end(), row(s), row(s) + static_cast<std::ptrdiff_t>(width(s)));
   std::size_t total = 0;
   for (std::size_t c : counts_) total += c;
   all_.resize(total);
-  comm_.allgatherv(std::span<const double>(mine_), std::span<const std::size_t>(counts_), std::span<double>(all_));
+  comm_.allgatherv(std::span<const double>(mine_), std::span<const std::size_t>(counts_),
+                   std::span<double>(all_));
   const double* at = all_.data();
   for (int r = 0; r < K; ++r)
     for (StateId s : states[r]) {

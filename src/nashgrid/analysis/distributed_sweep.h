@@ -29,7 +29,8 @@ class LevelExchange {
                 const std::function<void(std::size_t)>& foreign);
   // At the end of a run: the Q rows (q[joint_offset(s) * n ..]) of every state from the rank
   // that solved it; `levels` as the sweep went (level_first over order).
-  void gather_q(std::span<const StateId> order, std::span<const std::size_t> level_first, std::vector<double>& q);
+  void gather_q(std::span<const StateId> order, std::span<const std::size_t> level_first,
+                std::vector<double>& q);
 
  private:
   const StochasticGame& game_;

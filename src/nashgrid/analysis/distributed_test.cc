@@ -3,6 +3,8 @@
 // own communicator, as K MPI processes run it. Every rank must end with exactly the result of
 // one process (bit for bit), and must have received the other ranks' shares (else nothing
 // was shared out and the comparison would prove nothing).
+#include "nashgrid/core/distributed.h"
+
 #include <gtest/gtest.h>
 
 #include <exception>
@@ -13,7 +15,6 @@
 
 #include "nashgrid/analysis/certificate.h"
 #include "nashgrid/analysis/nash_value_iteration.h"
-#include "nashgrid/core/distributed.h"
 #include "nashgrid/game/compile.h"
 #include "nashgrid/scenario/loader.h"
 

@@ -63,7 +63,8 @@ struct ThreadGroup::Shared {
       return;
     }
     if (!wake.wait_for(lock, std::chrono::seconds(120), [&] { return generation != gen; })) {
-      std::fprintf(stderr, "ThreadGroup: the ranks did not all reach a collective within 120 s (they diverged)\n");
+      std::fprintf(stderr,
+                   "ThreadGroup: the ranks did not all reach a collective within 120 s (they diverged)\n");
       std::abort();
     }
   }

@@ -116,7 +116,8 @@ template <class T>
 void share_blocks(Communicator& c, std::vector<T>& v) {
   if (c.size() == 1) return;
   const auto [lo, hi] = block_of(v.size(), c.rank(), c.size());
-  const std::vector<T> mine(v.begin() + static_cast<std::ptrdiff_t>(lo), v.begin() + static_cast<std::ptrdiff_t>(hi));
+  const std::vector<T> mine(v.begin() + static_cast<std::ptrdiff_t>(lo),
+                            v.begin() + static_cast<std::ptrdiff_t>(hi));
   const std::vector<std::size_t> counts = block_counts(v.size(), c.size());
   c.allgatherv(std::span<const T>(mine), std::span<const std::size_t>(counts), std::span<T>(v));
 }

@@ -56,7 +56,8 @@ TEST(Distributed, ThreadGroupGathersEveryRanksRangeInRankOrder) {
         std::vector<int> mine(static_cast<std::size_t>(r));
         std::iota(mine.begin(), mine.end(), r * 10);
         got[r] = c.allgather(std::span<const int>(mine));
-        strings[r] = c.allgather_strings(std::string(static_cast<std::size_t>(r), 'a' + static_cast<char>(r)));
+        strings[r] =
+            c.allgather_strings(std::string(static_cast<std::size_t>(r), 'a' + static_cast<char>(r)));
         cast[r] = r == K - 1 ? "from the last" : "";
         c.broadcast(cast[r], K - 1);
         c.barrier();

@@ -176,7 +176,8 @@ std::vector<FoundEquilibrium> find_equilibria(const StochasticGame& game,
     }
     const std::string outcome_text = r->describe(game);
     if (!c) {
-      if (r->outcome == Outcome::kOscillating || r->outcome == Outcome::kStopped) {
+      if (r->outcome == Outcome::kOscillating || r->outcome == Outcome::kStalled ||
+          r->outcome == Outcome::kStopped) {
         // No fixed point to certify: whatever the last sweep held is not a candidate.
         certified.emplace(game);
         certified->policy = rationalize(game, r->policy);

@@ -326,6 +326,11 @@ SweepPlan plan_sweeps(const StochasticGame& game) {
   return plan;
 }
 
+int stall_block(double discount) {
+  if (!(discount > 0) || !(discount < 1)) return 100;
+  return std::max(100, static_cast<int>(std::ceil(std::log(0.01) / std::log(discount))));
+}
+
 int sweep_budget(double discount, double tolerance) {
   if (!(discount > 0) || !(tolerance > 0) || tolerance >= 1) return 1000;
   if (discount >= 1) return 1000000;
@@ -390,6 +395,8 @@ NashValueIterationResult nash_value_iteration(const StochasticGame& game,
     sweeper = std::make_unique<LevelSweeper>(game, *plan, options.selection, threads, options.keep_q);
   }
   r.outcome = Outcome::kBudget;
+  const int block = stall_block(game.discount());
+  double block_min = 0, previous_block_min = -1;
   for (r.iterations = 1; r.iterations <= r.budget; ++r.iterations) {
     auto* c = options.detect_oscillation ? &codes : nullptr;
     auto* lc = options.detect_oscillation ? &last_change : nullptr;
@@ -416,6 +423,18 @@ NashValueIterationResult nash_value_iteration(const StochasticGame& game,
         for (StateId s = 0; s < game.num_states(); ++s)
           if (!game.is_terminal(s) && last_change[s] > since) r.oscillating_states.push_back(s);
         break;
+      }
+      block_min = (r.iterations - 1) % block == 0 ? r.residual : std::min(block_min, r.residual);
+      if (r.iterations % block == 0) {
+        if (previous_block_min >= 0 && block_min >= 0.5 * previous_block_min) {
+          r.outcome = Outcome::kStalled;
+          r.period = block;
+          const int since = r.iterations - 2 * block;
+          for (StateId s = 0; s < game.num_states(); ++s)
+            if (!game.is_terminal(s) && last_change[s] > since) r.oscillating_states.push_back(s);
+          break;
+        }
+        previous_block_min = block_min;
       }
     }
   }
@@ -446,6 +465,21 @@ std::string NashValueIterationResult::describe(const StochasticGame& game) const
              " without progress of the values (residual " + g3(residual) + "); they switch in " +
              std::to_string(oscillating_states.size()) +
              (oscillating_states.size() == 1 ? " state:" : " states:") + where;
+    }
+    case Outcome::kStalled: {
+      std::string where;
+      const std::size_t shown = std::min<std::size_t>(oscillating_states.size(), 12);
+      for (std::size_t k = 0; k < shown; ++k) where += " " + game.state_label(oscillating_states[k]);
+      if (shown < oscillating_states.size()) where += " ...";
+      return "no stationary point after " + std::to_string(iterations) +
+             " sweeps: the values make no progress (the largest change per sweep, " + g3(residual) +
+             " in the last, did not halve from one block of " + std::to_string(period) +
+             " sweeps to the next), and the selected stage equilibria change without a cycle of period up to "
+             "64; " +
+             (oscillating_states.empty()
+                  ? std::string("their supports stay the same (mixed strategies move)")
+                  : "they switch in " + std::to_string(oscillating_states.size()) +
+                        (oscillating_states.size() == 1 ? " state:" : " states:") + where);
     }
     case Outcome::kBudget:
       return "no fixed point within the budget of " + std::to_string(budget) + " sweeps (residual " +

@@ -11,7 +11,8 @@
 // equilibrium may jump as Q changes, and a rule can cycle between equilibria forever. Every
 // run therefore ends: at a fixed point (the largest value change within the tolerance), when
 // the selected stage equilibria repeat a cycle of period >= 2 while the values make no
-// progress (oscillation: the states that switch are reported), or at a sweep budget.
+// progress (oscillation: the states that switch are reported), when the values make no
+// progress over two blocks of sweeps without a cycle (a stall), or at a sweep budget.
 #pragma once
 
 #include <cstdint>
@@ -61,10 +62,16 @@ struct NashValueIterationOptions {
 // the terminal states: 2 ceil(ln(tol) / ln(beta)) + 1000 (6,956 at beta 0.99, tol 1e-13).
 int sweep_budget(double discount, double tolerance);
 
+// Stall: a run whose smallest largest-change over a block of B sweeps is at least half that of
+// the block before stops (kStalled). B = max(100, ceil(ln 0.01 / ln beta)): sweeps on a fixed
+// profile contract by beta each, so a run that settles shrinks its changes 100-fold per block.
+int stall_block(double discount);
+
 struct NashValueIterationResult {
   enum class Outcome {
     kConverged,    // a fixed point within the tolerance
     kOscillating,  // the selected stage equilibria cycle without progress of the values
+    kStalled,      // the largest value change did not halve over a block of sweeps (stall_block)
     kBudget,       // the sweep budget ran out
     kStopped,      // on_sweep asked to stop
   };
@@ -75,9 +82,9 @@ struct NashValueIterationResult {
   double residual = 0;         // largest value change in the last sweep
   bool converged = false;
   Outcome outcome = Outcome::kBudget;
-  int budget = 0;                           // the sweep budget this run had
-  int period = 0;                           // kOscillating: the cycle's length in sweeps
-  std::vector<StateId> oscillating_states;  // kOscillating: where the selected support switches
+  int budget = 0;  // the sweep budget this run had
+  int period = 0;  // kOscillating: the cycle's length in sweeps; kStalled: the block (stall_block)
+  std::vector<StateId> oscillating_states;  // kOscillating, kStalled: where the selected support switches
   // One sentence: "converged after K sweeps", "no stationary point after K sweeps; oscillates
   // (period P) in N states: 3,4 5,2 ...", "no fixed point within the budget of K sweeps ...".
   std::string describe(const StochasticGame& game) const;

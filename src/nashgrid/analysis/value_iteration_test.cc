@@ -23,6 +23,40 @@ StochasticGame room(int size) {
   return compile(load_scenario(path));
 }
 
+// A rule whose values neither settle nor cycle (soak case: three robots, first:0): the largest
+// change per sweep stays put, so the rule is stopped as stalled long before its budget.
+TEST(NashValueIteration, AStallWithoutProgressEndsTheRule) {
+  auto g = compile(load_scenario(std::string(NASHGRID_SOURCE_DIR) + "/tests/data/scenarios/soak-stall.yaml"));
+  NashValueIterationOptions o;
+  o.selection = SelectionRule::parse("first:0");
+  auto r = nash_value_iteration(g, o);
+  ASSERT_EQ(r.outcome, Outcome::kStalled) << r.describe(g);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.period, stall_block(g.discount()));
+  EXPECT_EQ(r.iterations % r.period, 0);  // checked at the end of a block
+  EXPECT_LT(r.iterations, r.budget / 3);
+  const std::string text = r.describe(g);
+  EXPECT_NE(text.find("no stationary point after " + std::to_string(r.iterations) + " sweeps"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("no progress"), std::string::npos) << text;
+  // The stall is real: swept on without the detector for another block, the largest change
+  // has not halved.
+  o.detect_oscillation = false;
+  o.max_iterations = r.iterations + stall_block(g.discount());
+  auto b = nash_value_iteration(g, o);
+  EXPECT_EQ(b.outcome, Outcome::kBudget);
+  EXPECT_GE(b.residual, 0.5 * r.residual);
+}
+
+TEST(StallBlock, SweepsForAContractionToShrinkAHundredfold) {
+  EXPECT_EQ(stall_block(0.5), 100);
+  // 0.99^458 > 0.01 >= 0.99^459 (checked here by hand).
+  EXPECT_GT(std::pow(0.99, 458), 0.01);
+  EXPECT_LE(std::pow(0.99, 459), 0.01);
+  EXPECT_EQ(stall_block(0.99), 459);
+}
+
 TEST(SweepBudget, TwiceTheContractionSweepsPlusAThousand) {
   // 0.99^k <= 1e-13 first at k = 2979 (checked here by hand), so 2 * 2979 + 1000.
   EXPECT_LT(std::pow(0.99, 2979), 1e-13);

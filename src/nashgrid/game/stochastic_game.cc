@@ -209,6 +209,13 @@ void StochasticGameBuilder::add_outcome(StateId s, int joint, StateId next, cons
     throw ModelError("builder: one reward per player expected");
   std::uint64_t g = g_.joint_first_[s] + static_cast<std::uint64_t>(joint);
   if (g < current_joint_) throw ModelError("builder: outcomes must come in (state, joint action) order");
+  if (current_joint_ == 0 && pending_count_ == 0 && g_.transitions_.empty()) {
+    // The first outcome: every state is known, so is the number of joint actions. Reserved at
+    // once (a transition each at least) instead of grown by doubling: on a million-state room
+    // the doublings copied and faulted in about twice the final tables.
+    g_.transition_first_.reserve(g_.transition_first_.size() + g_.joint_first_.back());
+    g_.transitions_.reserve(g_.joint_first_.back());
+  }
   if (g > current_joint_) {
     if (pending_count_ == 0 || g != current_joint_ + 1)
       throw ModelError("builder: a joint action before state " + g_.state_label(s) + ", joint action " +

@@ -354,6 +354,7 @@ if(NASHGRID_BENCH)
   target_compile_definitions(bench_command_bench PRIVATE NASHGRID_BINARY="$<TARGET_FILE:nashgrid>"
                              NASHGRID_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_dependencies(bench_command_bench nashgrid)
+  target_compile_definitions(bench_analysis_bench PRIVATE NASHGRID_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 
 # The Python package (python/CMakeLists.txt): after enable_testing(), for its tests.

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "nashgrid/analysis/certificate.h"
+#include "nashgrid/analysis/equilibrium_search.h"
 #include "nashgrid/analysis/nash_value_iteration.h"
 #include "nashgrid/analysis/stage_table.h"
 #include "nashgrid/game/compile.h"
@@ -173,6 +174,27 @@ BENCHMARK_CAPTURE(BM_ExactAnalysisOfBuiltin, paper1, "paper-1")->Unit(benchmark:
 BENCHMARK_CAPTURE(BM_ExactAnalysisOfBuiltin, paper2, "paper-2")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ExactAnalysisOfBuiltin, gg1, "hu-wellman-gg1")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ExactAnalysisOfBuiltin, gg2, "hu-wellman-gg2")->Unit(benchmark::kMillisecond);
+
+// The default rule's fallback (issue 9): on a room where first:0 reaches no fixed point, the
+// time until a certified rule is found (analyze_rule as the command runs it, no search).
+// Counters: rules tried after first:0, sweeps of first:0 before it was stopped.
+void BM_DefaultRuleFallback(benchmark::State& state, const char* file) {
+  StochasticGame g =
+      compile(load_scenario(std::string(NASHGRID_SOURCE_DIR) + "/tests/data/scenarios/" + file));
+  AnalyzedRuleOptions ao;
+  ao.fallback = true;
+  for (auto _ : state) {
+    AnalyzedRule ar = analyze_rule(g, SelectionRule{}, {}, ao);
+    if (ar.analyzed == 0) state.SkipWithError("no rule certified");
+    state.counters["tried"] = static_cast<double>(ar.tried.size());
+    state.counters["first0_sweeps"] = ar.runs.front().vi.iterations;
+  }
+}
+BENCHMARK_CAPTURE(BM_DefaultRuleFallback, room5x5, "room-5x5.yaml")->Unit(benchmark::kMillisecond);
+// Stopped as stalled after two blocks of 459 sweeps (the budget is 6,958).
+BENCHMARK_CAPTURE(BM_DefaultRuleFallback, stalled, "soak-stall.yaml")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
 
 }  // namespace
 }  // namespace nashgrid

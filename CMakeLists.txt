@@ -340,6 +340,13 @@ if(NASHGRID_TESTS AND NASHGRID_MPI AND NOT NASHGRID_SANITIZE AND MPIEXEC_EXECUTA
   nashgrid_mpi_test(analyze_room_4x4 "1 2 3" analyze ${nashgrid_scen}/room-4x4.yaml -q)
   nashgrid_mpi_test(analyze_room_6x6_json "2 3" analyze ${nashgrid_scen}/room-6x6.yaml -q --format json -o out/analysis.json)
   nashgrid_mpi_test(analyze_three_robots "2 3" analyze ${nashgrid_scen}/room3-3x3.yaml -q --all-states)
+  nashgrid_mpi_test(sweep_paper_2 "1 2 3" sweep paper-2 --param p=0.001:0.05:0.004 --format json -o out/sweep.json)
+  nashgrid_mpi_test(sweep_bad_point "2 3" sweep paper-2 --param p=0.3:0.6:0.1)
+  set_tests_properties(mpi_sweep_bad_point PROPERTIES ENVIRONMENT EXPECT_CODE=2)
+  nashgrid_mpi_test(experiment_path_length "1 2 3" experiment path-length paper-1 --seeds 3 --episodes 100
+                    --exploit-prob 0,0.5 --out out)
+  nashgrid_mpi_test(experiment_compare "2 3" experiment compare paper-1 --seeds 2 --steps 2000 --algos nashq,iql,wolf
+                    --out out)
 endif()
 
 if(NASHGRID_BENCH)

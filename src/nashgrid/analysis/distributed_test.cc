@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <exception>
 #include <optional>
 #include <string>
@@ -15,6 +16,8 @@
 
 #include "nashgrid/analysis/certificate.h"
 #include "nashgrid/analysis/nash_value_iteration.h"
+#include "nashgrid/analysis/sweep.h"
+#include "nashgrid/analysis/test_games.h"
 #include "nashgrid/game/compile.h"
 #include "nashgrid/scenario/loader.h"
 
@@ -22,6 +25,7 @@ namespace nashgrid {
 namespace {
 
 using Order = NashValueIterationOptions::Order;
+using test_games::contest_game;
 
 StochasticGame scenario_game(const std::string& name) {
   return compile(load_scenario(std::string(NASHGRID_SOURCE_DIR) + "/tests/data/scenarios/" + name + ".yaml"));
@@ -154,6 +158,115 @@ TEST(DistributedCertificate, SameVerdictsAndWorstDeviationOnEveryRank) {
       EXPECT_EQ(gc.status, good.status) << where;
       EXPECT_EQ(gc.max_gain, good.max_gain) << where;
       EXPECT_EQ(gc.state_ok, good.state_ok) << where;
+    }
+  }
+}
+
+// ---- parameter sweeps: the grid's points shared out ----
+
+std::string hex(double x) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%a", x);
+  return b;
+}
+
+// Everything a sweep found, in one string (doubles bit for bit).
+std::string dump(const SweepResult& r) {
+  std::string s;
+  auto strings = [&](const std::vector<std::string>& v) {
+    for (const auto& x : v) s += x + ";";
+    s += "\n";
+  };
+  for (const auto& p : r.points) {
+    s += to_string(p.value) + (p.certified ? " certified\n" : " not certified\n");
+    for (double v : p.start_values) s += hex(v) + " ";
+    for (const auto& vs : p.state_values)
+      for (double v : vs) s += hex(v) + " ";
+    strings(p.equilibrium);
+    strings(p.support);
+    for (const auto* sets :
+         {&p.stage_equilibria, &p.stage_supports, &p.repeated_equilibria, &p.repeated_supports})
+      for (const auto& v : *sets) strings(v);
+  }
+  for (const auto& t : r.thresholds)
+    s += t.param + " " + hex(t.value) + " " + (t.exact ? to_string(*t.exact) : "-") + " " + t.state + " " +
+         t.before + " " + t.after + " " + t.change + "\n";
+  for (const auto* ts : {&r.set_thresholds, &r.repeated_thresholds})
+    for (const auto& t : *ts) {
+      s += t.param + " " + hex(t.value) + " " + (t.exact ? to_string(*t.exact) : "-") + " " + t.state + " " +
+           t.change + "\n";
+      strings(t.appeared);
+      strings(t.vanished);
+    }
+  return s;
+}
+
+SweepOptions contest_sweep() {
+  SweepOptions o;
+  o.param = "p";
+  o.from = Rational(1, 200);
+  o.to = Rational(1, 20);
+  o.step = Rational(1, 200);
+  return o;
+}
+
+TEST(DistributedSweep, SamePointsAndThresholdsOnEveryRankAsOneProcess) {
+  const auto make = [](const Rational& p) { return contest_game(p, Rational(99, 100)); };
+  const SweepOptions o = contest_sweep();
+  const SweepResult one = sweep(make, o);
+  ASSERT_EQ(one.points.size(), 10u);
+  ASSERT_FALSE(one.thresholds.empty());  // something to locate after the shared grid
+  const std::string expected = dump(one);
+  for (int K : {2, 3, 4}) {
+    auto ranks = on_ranks<std::string>(K, [&] { return dump(sweep(make, o)); });
+    for (int r = 0; r < K; ++r) {
+      EXPECT_GT(ranks[r].second, 0u) << K << " " << r;
+      EXPECT_EQ(ranks[r].first, expected) << K << " " << r;
+    }
+  }
+}
+
+TEST(DistributedSweep, AnErrorAtOnePointIsThrownOnEveryRankAsOneProcessThrowsIt) {
+  // The scenario rejects p > 7/200: the 8th point of 10, in the last rank's share, fails; the
+  // ranks before it must fail alike (not wait for it), with the same error.
+  const auto make = [](const Rational& p) {
+    if (p > Rational(7, 200)) throw InputError({"contest.yaml", 3, 5, "p"}, "too large: " + to_string(p));
+    return contest_game(p, Rational(99, 100));
+  };
+  const SweepOptions o = contest_sweep();
+  auto attempt = [&]() -> std::string {
+    try {
+      sweep(make, o);
+      return "no error";
+    } catch (const InputError& e) {
+      return std::string("InputError ") + e.what();
+    }
+  };
+  const std::string one = attempt();
+  ASSERT_NE(one.find("too large: 1/25"), std::string::npos) << one;
+  for (int K : {2, 3}) {
+    auto ranks = on_ranks<std::string>(K, attempt);
+    for (int r = 0; r < K; ++r) EXPECT_EQ(ranks[r].first, one) << K << " " << r;
+  }
+}
+
+TEST(DistributedSweep, ForcedPlayThresholdsOnEveryRankAsOneProcess) {
+  const auto make = [](const Rational& p) { return contest_game(p, Rational(99, 100)); };
+  const SweepOptions o = contest_sweep();
+  auto text = [&] {
+    std::string out;
+    for (const auto& t : forced_play_thresholds(make, o, "s,s", {"Go", "Go"}))
+      out += std::to_string(t.player) + " " + hex(t.value) + " " + (t.exact ? to_string(*t.exact) : "-") +
+             " " + t.change + "\n";
+    return out;
+  };
+  const std::string one = text();
+  ASSERT_FALSE(one.empty());
+  for (int K : {2, 3}) {
+    auto ranks = on_ranks<std::string>(K, text);
+    for (int r = 0; r < K; ++r) {
+      EXPECT_GT(ranks[r].second, 0u);
+      EXPECT_EQ(ranks[r].first, one) << K << " " << r;
     }
   }
 }

@@ -8,6 +8,8 @@
 #include "nashgrid/analysis/nash_value_iteration.h"
 #include "nashgrid/analysis/policy_evaluation.h"
 #include "nashgrid/analysis/stage_table.h"
+#include "nashgrid/core/byte_pack.h"
+#include "nashgrid/core/distributed.h"
 #include "nashgrid/core/error.h"
 #include "nashgrid/equilibrium/bimatrix.h"
 #include "nashgrid/equilibrium/vertex_enumeration.h"
@@ -211,6 +213,74 @@ Evaluated evaluate(const std::function<StochasticGame(const Rational&)>& make_ga
   return e;
 }
 
+// Under mpirun a rank's evaluated grid points go to the other ranks in this form.
+std::string pack(const Evaluated& e) {
+  BytePacker p;
+  const SweepPoint& pt = e.point;
+  p.put(pt.value.get_str(62));
+  p.put(pt.start_values);
+  p.put(pt.equilibrium);
+  p.put(pt.support);
+  p.put(pt.state_values);
+  p.put<char>(pt.certified ? 1 : 0);
+  for (const auto* v :
+       {&pt.stage_equilibria, &pt.stage_supports, &pt.repeated_equilibria, &pt.repeated_supports})
+    p.put(*v);
+  std::vector<double> probs;
+  for (StateId s = 0; s < e.policy.num_states(); ++s) {
+    auto st = e.policy.state_strategies(s);
+    probs.insert(probs.end(), st.begin(), st.end());
+  }
+  p.put(probs);
+  p.put(e.states);
+  for (const auto* sets : {&e.sets, &e.repeated}) {
+    p.put<std::uint64_t>(sets->size());
+    for (const StageSet& x : *sets) {
+      p.put(x.described);
+      p.put(x.supports);
+      p.put(x.key);
+      p.put(x.knife);
+    }
+  }
+  return p.take();
+}
+
+Evaluated unpack(const std::string& bytes, const std::function<StochasticGame(const Rational&)>& make_game) {
+  ByteReader r(bytes);
+  Rational value;
+  value.set_str(r.get<std::string>(), 62);
+  const StochasticGame game = make_game(value);  // for the profile's shape
+  Evaluated e{SweepPoint{}, StationaryPolicy(game), {}, {}, {}};
+  SweepPoint& pt = e.point;
+  pt.value = value;
+  r.get(pt.start_values);
+  r.get(pt.equilibrium);
+  r.get(pt.support);
+  r.get(pt.state_values);
+  pt.certified = r.get<char>() != 0;
+  for (auto* v : {&pt.stage_equilibria, &pt.stage_supports, &pt.repeated_equilibria, &pt.repeated_supports})
+    r.get(*v);
+  const auto probs = r.get<std::vector<double>>();
+  std::size_t at = 0;
+  for (StateId s = 0; s < game.num_states(); ++s) {
+    auto st = e.policy.state_strategies(s);
+    std::copy(probs.begin() + static_cast<std::ptrdiff_t>(at),
+              probs.begin() + static_cast<std::ptrdiff_t>(at + st.size()), st.begin());
+    at += st.size();
+  }
+  r.get(e.states);
+  for (auto* sets : {&e.sets, &e.repeated}) {
+    sets->resize(r.get<std::uint64_t>());
+    for (StageSet& x : *sets) {
+      r.get(x.described);
+      r.get(x.supports);
+      r.get(x.key);
+      r.get(x.knife);
+    }
+  }
+  return e;
+}
+
 // Exact at `value`, and some action off the support at s is exactly as good as the support:
 // the knife edge on which an equilibrium appears or disappears.
 bool exact_with_tie(const StochasticGame& game, const StationaryPolicy& policy, StateId s) {
@@ -307,10 +377,18 @@ void locate_set_changes(const std::function<StochasticGame(const Rational&)>& ma
 SweepResult sweep(const std::function<StochasticGame(const Rational&)>& make_game, const SweepOptions& o) {
   SweepResult out;
   std::vector<Evaluated> evals;
-  for (const Rational& x : sweep_grid(o.from, o.to, o.step)) {
-    evals.push_back(evaluate(make_game, o, x));
-    out.points.push_back(evals.back().point);
+  const std::vector<Rational> grid = sweep_grid(o.from, o.to, o.step);
+  Communicator& ranks = current_communicator();
+  if (ranks.size() == 1) {
+    for (const Rational& x : grid) evals.push_back(evaluate(make_game, o, x));
+  } else {
+    // Under mpirun: each rank evaluates its block of the grid, every point reaches every rank
+    // (the bisections below then run on every rank alike, each step shared by levels).
+    for (const std::string& bytes : share_items(
+             ranks, grid.size(), [&](std::size_t i) { return pack(evaluate(make_game, o, grid[i])); }))
+      evals.push_back(unpack(bytes, make_game));
   }
+  for (const Evaluated& e : evals) out.points.push_back(e.point);
   const Rational tol = rational_from_double(o.locate_tolerance);
   for (std::size_t i = 0; i + 1 < evals.size(); ++i) {
     for (std::size_t k = 0; k < evals[i].states.size(); ++k) {
@@ -410,8 +488,20 @@ std::vector<ForcedPlayThreshold> forced_play_thresholds(
     const std::string& state, const std::vector<std::string>& actions) {
   std::vector<ForcedPlayThreshold> out;
   auto grid = sweep_grid(o.from, o.to, o.step);
+  // Under mpirun each rank takes its block of the grid (share_items).
   std::vector<std::vector<Rational>> gains;
-  for (const Rational& x : grid) gains.push_back(forced_gains(make_game(x), o.selection, state, actions));
+  for (const std::string& bytes : share_items(current_communicator(), grid.size(), [&](std::size_t i) {
+         std::vector<std::string> exact;
+         for (const Rational& g : forced_gains(make_game(grid[i]), o.selection, state, actions))
+           exact.push_back(g.get_str(62));
+         BytePacker p;
+         p.put(exact);
+         return p.take();
+       })) {
+    ByteReader r(bytes);
+    gains.emplace_back();
+    for (const std::string& g : r.get<std::vector<std::string>>()) gains.back().emplace_back(g, 62);
+  }
   const Rational tol = rational_from_double(o.locate_tolerance);
   std::string play = "(";
   for (std::size_t k = 0; k < actions.size(); ++k) play += (k ? ", " : "") + actions[k];

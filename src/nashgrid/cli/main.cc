@@ -1,9 +1,11 @@
 // nashgrid: game-theoretic multi-robot motion on grids (see README.md).
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -72,6 +74,20 @@ int failed(int code, const std::string& line, bool every_rank_alike) {
   }
   std::cerr << line << "\n";
   return code;
+}
+
+// NASHGRID_MPI_STATS=1: every rank says, at its end, what it received from the others and its
+// peak memory (docs/scaling.md measures with it).
+void report_rank_stats() {
+  if (world().size() == 1 || std::getenv("NASHGRID_MPI_STATS") == nullptr) return;
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const std::string text = "nashgrid rank " + std::to_string(world().rank()) + " of " +
+                           std::to_string(world().size()) + ": received " +
+                           std::to_string(world().bytes_received()) + " bytes in collectives, peak RSS " +
+                           std::to_string(u.ru_maxrss / 1024) + " MiB\n";
+  if (::write(error_fd, text.data(), text.size()) < 0) {
+  }
 }
 
 // Ranks other than 0 compute what rank 0 computes (or their share of it) but say nothing:
@@ -174,6 +190,9 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return failed(70, "nashgrid: internal error: " + escape_control(e.what()), false);
   }
+#ifdef NASHGRID_WITH_MPI
+  report_rank_stats();
+#endif
   // A result that did not reach stdout (a full disk, a closed pipe, /dev/full) is not a success.
   std::cout.flush();
   if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {

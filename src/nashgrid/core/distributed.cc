@@ -5,6 +5,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
+#include <stdexcept>
+
+#include "nashgrid/core/byte_pack.h"
+#include "nashgrid/core/error.h"
+#include "nashgrid/core/interrupt.h"
 
 namespace nashgrid {
 
@@ -152,6 +157,114 @@ ScopedCommunicator::~ScopedCommunicator() { current = previous_; }
 
 Communicator& world() { return the_world ? *the_world : one_process(); }
 void set_world(Communicator* c) { the_world = c; }
+
+// ---- items shared out ----
+namespace {
+enum class Kind : char { kResult, kInput, kModel, kSolver, kIo, kInterrupted, kError, kOther };
+
+std::string packed_error(const std::exception& e) {
+  BytePacker p;
+  Kind k = Kind::kOther;
+  int signal = 0;
+  if (const auto* x = dynamic_cast<const InputError*>(&e)) {
+    p.put(Kind::kInput);
+    p.put(x->where().file);
+    p.put(x->where().line);
+    p.put(x->where().column);
+    p.put(x->where().field);
+    p.put(x->what_only());
+    return p.take();
+  }
+  if (dynamic_cast<const ModelError*>(&e))
+    k = Kind::kModel;
+  else if (dynamic_cast<const SolverError*>(&e))
+    k = Kind::kSolver;
+  else if (dynamic_cast<const IoError*>(&e))
+    k = Kind::kIo;
+  else if (const auto* x = dynamic_cast<const Interrupted*>(&e))
+    k = Kind::kInterrupted, signal = x->signal();
+  else if (dynamic_cast<const Error*>(&e))
+    k = Kind::kError;
+  p.put(k);
+  p.put(signal);
+  p.put(std::string(e.what()));
+  return p.take();
+}
+
+[[noreturn]] void rethrow_packed(ByteReader& r, Kind k) {
+  if (k == Kind::kInput) {
+    SourceLocation where;
+    r.get(where.file);
+    r.get(where.line);
+    r.get(where.column);
+    r.get(where.field);
+    throw InputError(where, r.get<std::string>());
+  }
+  const int signal = r.get<int>();
+  const std::string what = r.get<std::string>();
+  switch (k) {
+    case Kind::kModel:
+      throw ModelError(what);
+    case Kind::kSolver:
+      throw SolverError(what);
+    case Kind::kIo:
+      throw IoError(what);
+    case Kind::kInterrupted:
+      throw Interrupted(signal, what);
+    case Kind::kError:
+      throw Error(what);
+    default:
+      throw std::runtime_error(what);
+  }
+}
+}  // namespace
+
+std::vector<std::string> share_item_blocks(
+    Communicator& c, std::size_t count,
+    const std::function<std::vector<std::string>(std::size_t, std::size_t)>& block) {
+  if (c.size() == 1) return block(0, count);
+  // This rank's items, or the error its block threw.
+  BytePacker mine;
+  try {
+    ScopedCommunicator alone(one_process());
+    const auto [lo, hi] = block_of(count, c.rank(), c.size());
+    const std::vector<std::string> items = block(lo, hi);
+    if (items.size() != hi - lo)
+      throw std::logic_error("share_item_blocks: a block gave another number of items");
+    for (const std::string& bytes : items) {
+      mine.put(Kind::kResult);
+      mine.put(bytes);
+    }
+  } catch (const std::exception& e) {
+    mine = BytePacker();
+    mine.put(Kind::kOther);  // an error follows
+    mine.put(packed_error(e));
+  }
+  std::vector<std::string> out;
+  for (const std::string& share : c.allgather_strings(mine.take())) {
+    ByteReader r(share);
+    while (!r.done()) {
+      const Kind k = r.get<Kind>();
+      std::string bytes = r.get<std::string>();
+      if (k == Kind::kResult) {
+        out.push_back(std::move(bytes));
+        continue;
+      }
+      ByteReader e(bytes);
+      rethrow_packed(e, e.get<Kind>());
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> share_items(Communicator& c, std::size_t count,
+                                     const std::function<std::string(std::size_t)>& item) {
+  return share_item_blocks(c, count, [&](std::size_t lo, std::size_t hi) {
+    std::vector<std::string> items;
+    for (std::size_t i = lo; i < hi; ++i) items.push_back(item(i));
+    return items;
+  });
+}
 
 int mpi_launch_size() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"})

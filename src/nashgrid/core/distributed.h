@@ -17,6 +17,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -121,6 +122,21 @@ void share_blocks(Communicator& c, std::vector<T>& v) {
   const std::vector<std::size_t> counts = block_counts(v.size(), c.size());
   c.allgatherv(std::span<const T>(mine), std::span<const std::size_t>(counts), std::span<T>(v));
 }
+
+// Runs item(i) for every i of [0, count): this rank its block_of(count), each item alone (with
+// a one-process communicator on this thread), and returns every item's bytes in item order on
+// every rank. An error an item throws is rethrown on every rank after the exchange, the first
+// in item order, as one process running the items in order would throw it (an InputError with
+// its location, ModelError, SolverError, IoError, Interrupted, Error; anything else as
+// std::runtime_error). On one process: item(i) in order, nothing caught.
+std::vector<std::string> share_items(Communicator& c, std::size_t count,
+                                     const std::function<std::string(std::size_t)>& item);
+
+// The same for a rank that computes its block [lo, hi) in one go (on its threads, say): block
+// returns the block's items in order.
+std::vector<std::string> share_item_blocks(
+    Communicator& c, std::size_t count,
+    const std::function<std::vector<std::string>(std::size_t lo, std::size_t hi)>& block);
 
 // The communicator this thread's computations share their work over (one process unless set).
 Communicator& current_communicator();

@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 #include <thread>
+
+#include "nashgrid/core/byte_pack.h"
+#include "nashgrid/core/error.h"
 
 namespace nashgrid {
 namespace {
@@ -76,6 +80,63 @@ TEST(Distributed, ThreadGroupGathersEveryRanksRangeInRankOrder) {
         EXPECT_GT(group.rank(r).bytes_received(), 0u);
       }
     }
+  }
+}
+
+TEST(Distributed, BytesPackedAreReadBackAsTheyWere) {
+  BytePacker p;
+  const std::vector<double> xs{0.1, -0.0, 1e300, std::nan("")};
+  const std::vector<std::vector<std::string>> nested{{"a", ""}, {}, {"bc"}};
+  p.put(std::int64_t{-7});
+  p.put(xs);
+  p.put(nested);
+  p.put(std::optional<int>());
+  p.put(std::optional<int>(3));
+  const std::string bytes = p.take();
+  ByteReader r(bytes);
+  EXPECT_EQ(r.get<std::int64_t>(), -7);
+  const auto ys = r.get<std::vector<double>>();
+  ASSERT_EQ(ys.size(), xs.size());
+  EXPECT_EQ(std::memcmp(ys.data(), xs.data(), xs.size() * sizeof(double)), 0);  // bit for bit, NaN too
+  EXPECT_EQ(r.get<std::vector<std::vector<std::string>>>(), nested);
+  EXPECT_FALSE(r.get<std::optional<int>>().has_value());
+  EXPECT_EQ(r.get<std::optional<int>>(), std::optional<int>(3));
+  EXPECT_TRUE(r.done());
+  ByteReader short_one(std::string_view(bytes).substr(0, 12));
+  short_one.get<std::int64_t>();
+  EXPECT_THROW(short_one.get<std::vector<double>>(), Error);
+}
+
+// Items i = 0..count-1 shared over K ranks (threads); item `bad` throws an InputError.
+std::vector<std::string> items_on_ranks(int K, std::size_t count, std::size_t bad) {
+  ThreadGroup group(K);
+  std::vector<std::string> got(K);
+  std::vector<std::thread> ts;
+  for (int r = 0; r < K; ++r)
+    ts.emplace_back([&, r] {
+      try {
+        auto all = share_items(group.rank(r), count, [&](std::size_t i) {
+          // items run alone: a collective in one of them must not reach the group
+          EXPECT_EQ(current_communicator().size(), 1);
+          if (i == bad) throw InputError({"f.yaml", 4, 2, "x"}, "item " + std::to_string(i));
+          return std::string(i, static_cast<char>('a' + i));
+        });
+        for (const auto& a : all) got[r] += a + "|";
+      } catch (const InputError& e) {
+        got[r] = std::string("InputError ") + e.what();
+      }
+    });
+  for (auto& t : ts) t.join();
+  return got;
+}
+
+TEST(Distributed, ItemsSharedOutReachEveryRankInOrderAndAnErrorEveryRankAlike) {
+  std::string all;
+  for (std::size_t i = 0; i < 7; ++i) all += std::string(i, static_cast<char>('a' + i)) + "|";
+  const std::string error = std::string("InputError ") + InputError({"f.yaml", 4, 2, "x"}, "item 5").what();
+  for (int K : {1, 2, 3, 8}) {
+    for (const auto& g : items_on_ranks(K, 7, 99)) EXPECT_EQ(g, all) << K;
+    for (const auto& g : items_on_ranks(K, 7, 5)) EXPECT_EQ(g, error) << K;
   }
 }
 

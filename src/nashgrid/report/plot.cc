@@ -10,6 +10,7 @@
 #include <cstdlib>
 
 #include "nashgrid/core/atomic_file.h"
+#include "nashgrid/core/distributed.h"
 #include "nashgrid/core/error.h"
 
 namespace nashgrid {
@@ -182,6 +183,8 @@ struct GnuplotFolder {
 
 PlotOutcome render_plot(const PlotFigure& figure, const std::filesystem::path& stem) {
   PlotOutcome out;
+  // Under mpirun only rank 0 writes files (core/distributed.h): the others draw nothing.
+  if (world().rank() != 0) return out;
   if (!gnuplot_available()) {
     out.message = "gnuplot not found on PATH: figure " + stem.string() + " not drawn (its CSV is written)";
     return out;
@@ -206,6 +209,7 @@ PlotOutcome render_plot(const PlotFigure& figure, const std::filesystem::path& s
 
 PlotOutcome render_gnuplot_png(const std::string& script, const std::filesystem::path& png) {
   PlotOutcome out;
+  if (world().rank() != 0) return out;
   if (!gnuplot_available()) {
     out.message = "gnuplot not found on PATH: " + png.string() + " not drawn";
     return out;

@@ -18,10 +18,8 @@ namespace nashgrid {
 class BytePacker {
  public:
   template <class T>
-    requires std::is_trivially_copyable_v<T>
-  void put(const T& x) {
-    bytes_.append(reinterpret_cast<const char*>(&x), sizeof x);
-  }
+  requires std::is_trivially_copyable_v<T>
+  void put(const T& x) { bytes_.append(reinterpret_cast<const char*>(&x), sizeof x); }
   void put(const std::string& s) {
     put<std::uint64_t>(s.size());
     bytes_ += s;
@@ -50,7 +48,7 @@ class ByteReader {
  public:
   explicit ByteReader(std::string_view bytes) : bytes_(bytes) {}
   template <class T>
-    requires std::is_trivially_copyable_v<T>
+  requires std::is_trivially_copyable_v<T>
   void get(T& x) {
     need(sizeof x);
     std::memcpy(&x, bytes_.data() + at_, sizeof x);
@@ -97,7 +95,8 @@ class ByteReader {
     return static_cast<std::size_t>(n);
   }
   void need(std::size_t n) const {
-    if (n > bytes_.size() - at_) throw Error("a rank's packed result ends early (the ranks run different programs?)");
+    if (n > bytes_.size() - at_)
+      throw Error("a rank's packed result ends early (the ranks run different programs?)");
   }
   std::string_view bytes_;
   std::size_t at_ = 0;

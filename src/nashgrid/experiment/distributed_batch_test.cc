@@ -41,7 +41,7 @@ TEST(DistributedBatch, EveryRankHoldsEveryRunAsOneProcessComputesIt) {
   std::vector<std::string> expected;
   for (const auto& r : one) expected.push_back(all_outputs(g, r));
   ASSERT_NE(expected[0], expected[1]);  // different seeds: a mix-up would show
-  for (int K : {2, 3, 7}) {  // 7 ranks for 6 runs: one rank has none
+  for (int K : {2, 3, 7}) {             // 7 ranks for 6 runs: one rank has none
     ThreadGroup group(K);
     std::vector<std::vector<std::string>> got(K);
     std::vector<std::thread> ts;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -39,12 +40,15 @@ struct SolveArgs {
   std::string format = "text";
   int jobs = 1;
   std::size_t max_memory_mib = 0;
+  double time_limit = 0;           // seconds per game for --method all; 0: none
+  std::uint64_t max_vertices = 0;  // bases per game for --method all; 0: none
 };
 
 // One solved game, already formatted.
 struct Outcome {
   std::string file, error, text;
   SourceLocation where;  // of the error, when known
+  std::string incomplete;  // why the list is incomplete (a bound of --method all was hit)
   nlohmann::json json;
 };
 
@@ -168,11 +172,42 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
             "label " + std::to_string(a.label) + " is outside 0.." + std::to_string(b.rows + b.cols - 1));
       EnumerationControl control;
       control.max_memory = a.max_memory_mib << 20;
-      const auto eqs = m == "lh" ? std::vector{lemke_howson(b, a.label)} : extreme_equilibria(b, control);
+      control.max_vertices = a.max_vertices;
+      if (a.time_limit > 0)
+        control.deadline = std::chrono::steady_clock::now() +
+                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                               std::chrono::duration<double>(a.time_limit));
+      std::vector<Equilibrium<Rational>> eqs;
+      std::uint64_t bases = 0;
+      std::string stopped_by;
+      if (m == "lh") {
+        eqs = {lemke_howson(b, a.label)};
+      } else {
+        try {
+          eqs = extreme_equilibria(b, control);
+        } catch (EnumerationStopped& stop) {
+          eqs = std::move(stop.found);
+          bases = stop.bases;
+          stopped_by = stop.reason == EnumerationStopped::kTimeLimit ? "--time-limit" : "--max-vertices";
+        }
+      }
       if (a.exact)
         add_profiles(eqs, "NE", out);
       else
         add_profiles(rounded(eqs), "NE", out);
+      // With a bound, JSON says whether the list is complete; a list cut short says so in
+      // every format (and the exit code is 4).
+      if (m == "all" && (a.time_limit > 0 || a.max_vertices > 0)) out.json["complete"] = stopped_by.empty();
+      if (!stopped_by.empty()) {
+        const std::string bound = stopped_by == "--time-limit" ? fmt::format("--time-limit {}", a.time_limit)
+                                                               : fmt::format("--max-vertices {}", a.max_vertices);
+        out.incomplete = fmt::format(
+            "incomplete: stopped by {} after {} bases; the {} equilibria found are only part of the list", bound,
+            bases, eqs.size());
+        out.text += "# " + out.incomplete + "\n";
+        out.json["stopped_by"] = stopped_by;
+        out.json["bases_visited"] = bases;
+      }
     } else if (m == "support") {
       if (g.num_players() == 2) {
         const auto b = to_bimatrix(g);
@@ -311,6 +346,13 @@ void run(const SolveArgs& a) {
   if (a.format == "json") text = (many ? all.dump(2) : all[0].dump(2)) + "\n";
   emit(text);
   if (failed > 0) throw ReportedFailure();
+  int incomplete = 0;
+  for (const auto& r : results)
+    if (!r.incomplete.empty()) {
+      ++incomplete;
+      std::cerr << "nashgrid: note: " << escape_control(r.file) << ": " << r.incomplete << "\n";
+    }
+  if (incomplete > 0) throw ReportedFailure{kExitIncomplete};
 }
 
 const bool registered = register_command(60, "solve", [](CLI::App& app) {
@@ -337,6 +379,13 @@ const bool registered = register_command(60, "solve", [](CLI::App& app) {
   cmd->add_option("--max-memory", a->max_memory_mib,
                   "MiB that --method all may hold per game (0: no limit); games of 11 or more actions per "
                   "player are enumerated by reverse search, whose memory does not grow with the vertices");
+  cmd->add_option("--time-limit", a->time_limit,
+                  "seconds --method all may take per game (0: no limit); when it is reached, the equilibria "
+                  "found so far are printed, marked incomplete, and the exit code is 4")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-vertices", a->max_vertices,
+                  "bases (vertices of the best-response polytope, with degenerate ones counted per basis) "
+                  "--method all may visit per game (0: no limit); when reached, as --time-limit");
   cmd->callback([a] { run(*a); });
 });
 

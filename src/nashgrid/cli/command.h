@@ -15,8 +15,12 @@ bool register_command(int order, const char* name, std::function<void(CLI::App& 
 // The same for a subcommand whose name is not given: always set up.
 bool register_command(int order, std::function<void(CLI::App& app)> setup);
 
-// Thrown by a subcommand whose errors are already on stderr (one line each): exit 2, nothing more.
-struct ReportedFailure {};
+// Thrown by a subcommand whose errors or notes are already on stderr (one line each): exit
+// with `code` (2: bad input; kExitIncomplete: a bound cut a result short), nothing more.
+inline constexpr int kExitIncomplete = 4;
+struct ReportedFailure {
+  int code = 2;
+};
 
 // Writes text to stdout, or atomically to `path` when it is non-empty.
 void emit(const std::string& text, const std::string& path = "");

@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
       if (e.name != nullptr && std::strcmp(e.name, argv[1]) == 0) named = e.name;
   for (auto& e : entries)
     if (named == nullptr || e.name == nullptr || e.name == named) e.setup(app);
+  int code = 0;  // a subcommand's own, when it reported its failures itself
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -71,8 +72,8 @@ int main(int argc, char** argv) {
         what = "field '" + what.substr(0, colon) + "'" + what.substr(colon);
     std::cerr << "nashgrid: error: " << escape_control(what) << " (see --help)\n";
     return 2;
-  } catch (const cli::ReportedFailure&) {
-    return 2;
+  } catch (const cli::ReportedFailure& e) {
+    code = e.code;
   } catch (const Interrupted& e) {
     std::cerr << "nashgrid: " << e.what() << "\n";
     return 128 + e.signal();
@@ -99,5 +100,5 @@ int main(int argc, char** argv) {
               << (err ? std::string(": ") + std::strerror(err) : "") << "\n";
     return 2;
   }
-  return 0;
+  return code;
 }

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 
 #include "nashgrid/core/random.h"
 #include "nashgrid/equilibrium/vertex_enumeration.h"
@@ -117,6 +118,64 @@ TEST(SolveCommand, LargeGamesByReverseSearchUnderAMemoryLimit) {
   EXPECT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(r.out, expected);
   std::remove(file.c_str());
+}
+
+// Issue 10, item 15c: `all` on 20x20 ran for minutes with no way to bound it. --max-vertices and
+// --time-limit stop it with the equilibria found so far, marked incomplete in text (a comment
+// line), in JSON ("complete": false, which bound, the bases visited) and by a note on stderr,
+// with exit code 4; a bound that is not reached changes nothing but JSON's "complete": true.
+TEST(SolveCommand, AllStopsAtItsBoundsWithAPartialResult) {
+  using namespace nashgrid;
+  Rng rng(20);
+  std::string nfg = "NFG 1 R \"20x20\" { \"1\" \"2\" } { 20 20 }\n";
+  for (int k = 0; k < 800; ++k) nfg += std::to_string(rng.uniform_int(1000)) + " ";
+  const std::string file = testing::TempDir() + "/nashgrid_20x20.nfg";
+  FILE* f = std::fopen(file.c_str(), "w");
+  std::fputs(nfg.c_str(), f);
+  std::fclose(f);
+  const std::string err = testing::TempDir() + "/nashgrid_20x20.err";
+  const auto run_split = [&](const std::string& args) {
+    const std::string cmd = "timeout 120 " + std::string(NASHGRID_BINARY) + " solve " + args + " 2>" + err;
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf;
+    while (std::size_t k = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), k);
+    const int status = pclose(p);
+    std::string e;
+    FILE* ef = std::fopen(err.c_str(), "r");
+    while (std::size_t k = fread(buf.data(), 1, buf.size(), ef)) e.append(buf.data(), k);
+    std::fclose(ef);
+    return std::tuple{WEXITSTATUS(status), out, e};
+  };
+  auto [code, out, note] = run_split(file + " --method all --exact --max-vertices 3000");
+  EXPECT_EQ(code, 4) << out << note;
+  const std::string tail = "# incomplete: stopped by --max-vertices 3000 after 3000 bases; the ";
+  const auto at = out.find(tail);
+  ASSERT_NE(at, std::string::npos) << out;
+  EXPECT_EQ(out.find('\n', at), out.size() - 1);  // the last line
+  for (std::size_t line = 0; line < at; line = out.find('\n', line) + 1) EXPECT_EQ(out.substr(line, 3), "NE,");
+  EXPECT_EQ(note.rfind("nashgrid: note: " + file + ": incomplete: stopped by --max-vertices 3000", 0), 0u) << note;
+  EXPECT_EQ(note.find('\n'), note.size() - 1) << note;
+  auto [jcode, jout, jnote] = run_split(file + " --method all --max-vertices 3000 --format json");
+  EXPECT_EQ(jcode, 4);
+  const auto j = nlohmann::json::parse(jout);
+  EXPECT_EQ(j["complete"], false);
+  EXPECT_EQ(j["stopped_by"], "--max-vertices");
+  EXPECT_EQ(j["bases_visited"], 3000);
+  auto [tcode, tout, tnote] = run_split(file + " --method all --exact --time-limit 0.5");
+  EXPECT_EQ(tcode, 4) << tout << tnote;
+  EXPECT_NE(tout.find("# incomplete: stopped by --time-limit 0.5 after "), std::string::npos) << tout;
+  // Bounds that are not reached: the same lines as without them.
+  const std::string small = data("von_stengel_3x2.nfg") + " --method all --exact";
+  auto [c0, plain, n0] = run_split(small);
+  auto [c1, bounded, n1] = run_split(small + " --max-vertices 100000 --time-limit 60");
+  EXPECT_EQ(c0, 0);
+  EXPECT_EQ(c1, 0) << n1;
+  EXPECT_EQ(bounded, plain);
+  auto [c2, jb, n2] = run_split(small + " --max-vertices 100000 --format json");
+  EXPECT_EQ(nlohmann::json::parse(jb)["complete"], true);
+  std::remove(file.c_str());
+  std::remove(err.c_str());
 }
 
 TEST(SolveCommand, Json) {

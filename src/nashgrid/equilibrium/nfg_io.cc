@@ -52,6 +52,8 @@ class Lexer {
     return {Token::kWord, std::string(s_.substr(start, pos_ - start)), start};
   }
 
+  std::size_t size() const { return s_.size(); }
+
   // Line and column (in characters) of the byte at `offset`.
   [[noreturn]] void fail(std::size_t offset, const std::string& what) const {
     const LineColumn lc = line_column(s_, offset);
@@ -131,6 +133,16 @@ class Parser {
       if (profiles > 50'000'000) fail("the game is too large");
     }
     if (cur_.kind == Token::kString) advance();  // the optional comment
+    // Every number still to come takes a character and a separator: a large game whose header
+    // declares more than the rest of the file can hold is refused before it is allocated (a
+    // 50-byte file declaring 50 million profiles took 20 s and gigabytes before its error).
+    // Small ones are read on, to the exact place where the numbers end.
+    const std::size_t numbers = cur_.kind == Token::kOpen ? profiles : profiles * counts.size();
+    if (profiles * counts.size() > 100'000'000) fail("the game is too large");
+    if (profiles * counts.size() > 1'000'000 && 2 * numbers - 1 > lex_.size() - cur_.offset)
+      fail("the header declares " + std::to_string(profiles) + " profiles, which need " +
+           std::to_string(numbers) + " numbers, but the file has " +
+           std::to_string(lex_.size() - cur_.offset) + " more bytes");
     NormalFormGame<Rational> g(counts);
     g.title = title;
     g.player_names = players;

@@ -98,6 +98,26 @@ TEST(Nfg, EveryErrorHasLineAndColumn) {
             "t.nfg:3:3: unexpected '3' after the payoffs");
 }
 
+// Found while writing fuzz/fuzz_nfg.cc: a 50-byte header declaring 50 million profiles allocated the game
+// (gigabytes, 20 s) before the missing payoffs were noticed; it is refused at once now.
+TEST(Nfg, HeaderDeclaringMoreThanTheFileHoldsIsRefusedBeforeAllocating) {
+  EXPECT_EQ(error_of("NFG 1 R \"x\" { \"1\" \"2\" } { 1000000 50 }\n1 2"),
+            "t.nfg:2:1: the header declares 50000000 profiles, which need 100000000 numbers, but the file "
+            "has 3 more bytes");
+  EXPECT_EQ(
+      error_of("NFG 1 R \"x\" { \"1\" \"2\" } { 1000 2000 }\n{ { \"\" 1 2 } }\n1 1"),
+      "t.nfg:2:1: the header declares 2000000 profiles, which need 2000000 numbers, but the file has 18 "
+      "more bytes");
+  // Exactly enough room is accepted: 1001 x 1000 with 2,002,000 one-digit payoffs.
+  std::string payoffs;
+  for (int k = 0; k < 2002000; ++k) payoffs += k ? " 7" : "7";
+  const std::string head = "NFG 1 R \"x\" { \"1\" \"2\" } { 1001 1000 }\n";
+  EXPECT_EQ(parse_nfg(head + payoffs).payoff(1000999, 1), 7);
+  EXPECT_EQ(error_of(head + payoffs.substr(2)),
+            "t.nfg:2:1: the header declares 1001000 profiles, which need 2002000 numbers, but the file has "
+            "4003997 more bytes");
+}
+
 // Issue 10, items 13 and 14: a UTF-8 byte order mark is accepted (YAML accepts it too);
 // 1e309 and a million-digit number are refused at their line and column, the number cut.
 TEST(Nfg, ByteOrderMarkAndNumbersBeyondDouble) {

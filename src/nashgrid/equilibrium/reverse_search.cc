@@ -127,8 +127,19 @@ class ReverseSearch {
   void note(const EnumerationControl& control, bool count) {
     if (!count) return;
     ++stats.bases;
-    if ((stats.bases & 255) == 0 && control.keep_going && !control.keep_going(stats.bases))
-      throw EnumerationStopped("the enumeration was stopped after " + std::to_string(stats.bases) + " bases");
+    const std::string after = " after " + std::to_string(stats.bases) + " bases";
+    if (control.max_vertices != 0 && stats.bases > control.max_vertices)
+      throw EnumerationStopped("the enumeration reached its bound of " + std::to_string(control.max_vertices) +
+                                   " bases",
+                               EnumerationStopped::kMaxVertices, stats.bases - 1);
+    if ((stats.bases & 255) != 0) return;
+    if (control.deadline != std::chrono::steady_clock::time_point{} &&
+        std::chrono::steady_clock::now() >= control.deadline)
+      throw EnumerationStopped("the enumeration reached its time limit" + after, EnumerationStopped::kTimeLimit,
+                               stats.bases);
+    if (control.keep_going && !control.keep_going(stats.bases))
+      throw EnumerationStopped("the enumeration was stopped" + after, EnumerationStopped::kKeepGoing,
+                               stats.bases);
   }
 
   bool in_objective(int var) const { return (root_nonbasic_ >> var) & 1; }
@@ -332,7 +343,12 @@ class EquilibriumSearch {
   }
 
   std::vector<Equilibrium<Rational>> run() {
-    search_.run(p_, control_, true, [&](LexDictionary<Num>& d) { visit(d); });
+    try {
+      search_.run(p_, control_, true, [&](LexDictionary<Num>& d) { visit(d); });
+    } catch (EnumerationStopped& stop) {
+      stop.found = std::move(found_);  // what was found is still exact: the partial result
+      throw;
+    }
     return std::move(found_);
   }
 
@@ -450,17 +466,23 @@ std::vector<Equilibrium<Rational>> extreme_equilibria_reverse_search(const Bimat
   if (game.rows <= 0 || game.cols <= 0) throw Error("extreme_equilibria: the game has no actions");
   if (game.rows + game.cols > 64) throw Error("extreme_equilibria: more than 64 actions in all");
   // Search the polytope of the lower dimension: it has fewer vertices.
+  const bool transposed = game.rows > game.cols;
+  const auto in_order = [&](std::vector<Equilibrium<Rational>>& out) {
+    if (transposed)
+      for (auto& e : out) {
+        std::swap(e.strategies[0], e.strategies[1]);
+        std::swap(e.payoffs[0], e.payoffs[1]);
+      }
+    detail::sort_extreme_equilibria(out);
+  };
   std::vector<Equilibrium<Rational>> out;
-  if (game.rows <= game.cols) {
-    out = search_exact(game, control);
-  } else {
-    out = search_exact(game.transposed(), control);
-    for (auto& e : out) {
-      std::swap(e.strategies[0], e.strategies[1]);
-      std::swap(e.payoffs[0], e.payoffs[1]);
-    }
+  try {
+    out = search_exact(transposed ? game.transposed() : game, control);
+  } catch (EnumerationStopped& stop) {
+    in_order(stop.found);
+    throw;
   }
-  detail::sort_extreme_equilibria(out);
+  in_order(out);
   return out;
 }
 

@@ -10,6 +10,7 @@
 // restarted in GMP on overflow.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -30,11 +31,24 @@ struct EnumerationControl {
   // Bytes the enumeration may hold (dictionaries and the equilibria found); 0: no bound.
   // Exceeding it throws ResourceLimitError naming the need.
   std::size_t max_memory = 0;
+  // Bases the search may visit (face searches included); 0: no bound. The search stops right
+  // after the max_vertices-th (EnumerationStopped, kMaxVertices).
+  std::uint64_t max_vertices = 0;
+  // A steady-clock time after which the search stops (checked every 256 bases;
+  // EnumerationStopped, kTimeLimit); the epoch (the default): no bound.
+  std::chrono::steady_clock::time_point deadline{};
 };
 
-// Thrown when keep_going returned false.
+// Thrown when a bound of EnumerationControl stopped the search. It carries the partial result:
+// the extreme equilibria found until then (each one exact and verified, in the promised order,
+// but not all of them).
 struct EnumerationStopped : Error {
-  using Error::Error;
+  enum Reason { kKeepGoing, kMaxVertices, kTimeLimit };
+  EnumerationStopped(const std::string& what, Reason why, std::uint64_t bases_visited)
+      : Error(what), reason(why), bases(bases_visited) {}
+  Reason reason;
+  std::uint64_t bases;
+  std::vector<Equilibrium<Rational>> found;
 };
 
 // Thrown when an enumeration would need more memory than EnumerationControl::max_memory.

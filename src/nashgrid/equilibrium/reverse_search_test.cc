@@ -126,6 +126,55 @@ TEST(ReverseSearch, StopsWhenTold) {
   EXPECT_EQ(seen, 512u);
 }
 
+// Issue 10, item 15c: a bound on the bases or the time stops the search with the equilibria
+// found so far: exactly max_vertices bases visited, every one found a true extreme equilibrium
+// of the complete list, in its order; a bound the search does not reach changes nothing. The
+// bounded enumeration of a small game (breadth-first without bounds) runs by reverse search.
+TEST(ReverseSearch, BoundsStopWithWhatWasFound) {
+  Rng rng(21);
+  for (int t = 0; t < 6; ++t) {
+    const int m = 3 + static_cast<int>(rng.uniform_int(10)), n = 3 + static_cast<int>(rng.uniform_int(10));
+    const auto g = random_game(rng, m, n, t % 3 == 0 ? 1 : 2);
+    const auto full = extreme_equilibria(g);
+    ASSERT_EQ(str(extreme_equilibria_reverse_search(g)), str(full));
+    const std::uint64_t total = last_reverse_search_stats().bases;
+    ASSERT_GT(total, 3u) << t;
+    const std::string all = str(full);
+    for (const std::uint64_t k : {std::uint64_t{1}, total / 2, total - 1, total}) {
+      EnumerationControl control;
+      control.max_vertices = k;
+      try {
+        const auto same = extreme_equilibria(g, control);
+        EXPECT_EQ(k, total) << t;  // only a bound the search does not pass lets it finish
+        EXPECT_EQ(str(same), all) << t;
+      } catch (const EnumerationStopped& stop) {
+        EXPECT_LT(k, total) << t;
+        EXPECT_EQ(stop.reason, EnumerationStopped::kMaxVertices);
+        EXPECT_EQ(stop.bases, k) << t;
+        EXPECT_LE(stop.found.size(), full.size());
+        // A subsequence of the complete list: each one in it, in its order.
+        std::size_t at = 0;
+        for (const auto& e : stop.found) {
+          const std::string one = str({e});
+          while (at < full.size() && str({full[at]}) != one) ++at;
+          EXPECT_LT(at, full.size()) << t << ": " << one << " is not in\n" << all;
+        }
+      }
+    }
+  }
+  // A deadline already passed stops the search at its first check (256 bases).
+  const auto big = random_game(rng, 12, 12, 2);
+  EnumerationControl control;
+  control.deadline = std::chrono::steady_clock::now();
+  try {
+    extreme_equilibria(big, control);
+    ADD_FAILURE() << "no stop";
+  } catch (const EnumerationStopped& stop) {
+    EXPECT_EQ(stop.reason, EnumerationStopped::kTimeLimit);
+    EXPECT_EQ(stop.bases, 256u);
+  }
+}
+
 TEST(ReverseSearch, MemoryLimitIsAClearError) {
   Rng rng(4);
   const auto g = random_game(rng, 9, 9, 3);

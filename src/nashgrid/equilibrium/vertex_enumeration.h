@@ -38,7 +38,9 @@ std::vector<Equilibrium<Rational>> extreme_equilibria(const Bimatrix<Rational>& 
 // has at least kReverseSearchFromActions actions are enumerated by reverse search
 // (reverse_search.h: memory bounded by the depth of the search tree, about twice the pivots);
 // smaller ones by the breadth-first search of both polytopes, which stores every basis and is
-// faster where it fits (docs/performance.md has the measurements behind the threshold).
+// faster where it fits (docs/performance.md has the measurements behind the threshold), unless
+// the control bounds the bases or the time (max_vertices, deadline, keep_going): those are kept
+// by the reverse search, which then throws EnumerationStopped with the equilibria found.
 inline constexpr int kReverseSearchFromActions = 11;
 bool use_reverse_search(int rows, int cols);
 std::vector<Equilibrium<Rational>> extreme_equilibria(const Bimatrix<Rational>& game,

@@ -14,6 +14,8 @@
 #include "nashgrid/equilibrium/lemke_howson_workspace.h"
 #include "nashgrid/equilibrium/linear_programs.h"
 #include "nashgrid/equilibrium/lrsnash_io.h"
+#include "nashgrid/equilibrium/nplayer_pure.h"
+#include "nashgrid/equilibrium/pure.h"
 #include "nashgrid/equilibrium/stage_solver.h"
 #include "nashgrid/equilibrium/vertex_enumeration.h"
 #include "nashgrid/equilibrium/vertex_search.h"
@@ -133,6 +135,33 @@ void BM_AllExtremeEquilibriaDouble(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_AllExtremeEquilibriaDouble)->Arg(6)->Arg(8);
+
+// Pure equilibria of an m x 2 game whose row payoffs rise with the row (issue 10, item 15b):
+// the direct check of every deviation (pure_equilibrium_profiles, the definition) scans ~m/2
+// rows per profile, quadratic; the one pass per player (PureEquilibriumMarks, what
+// pure_equilibria and `solve --method pure` use) is linear. Exact payoffs, as solve reads them.
+NormalFormGame<Rational> tall_rising_game(int m) {
+  Rng rng(15);
+  NormalFormGame<Rational> g({m, 2});
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < 2; ++j) {
+      const std::size_t k = g.profile_index(std::vector<int>{i, j});
+      g.payoff(k, 0) = i;
+      g.payoff(k, 1) = static_cast<long>(rng.uniform_int(1000));
+    }
+  return g;
+}
+void BM_PureDirectTall(benchmark::State& st) {
+  const auto g = tall_rising_game(static_cast<int>(st.range(0)));
+  for (auto _ : st) benchmark::DoNotOptimize(pure_equilibrium_profiles(g));
+}
+void BM_PureMarksTall(benchmark::State& st) {
+  const auto g = tall_rising_game(static_cast<int>(st.range(0)));
+  PureEquilibriumMarks marks;
+  for (auto _ : st) benchmark::DoNotOptimize(marks.find(g).size());
+}
+BENCHMARK(BM_PureDirectTall)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PureMarksTall)->Arg(1000)->Arg(4000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 void BM_CorrelatedEquilibriumLp(benchmark::State& st) {
   const auto gs = double_games(static_cast<int>(st.range(0)), 4);

@@ -21,9 +21,9 @@
 #include "nashgrid/equilibrium/lemke_howson.h"
 #include "nashgrid/equilibrium/linear_programs.h"
 #include "nashgrid/equilibrium/nfg_io.h"
+#include "nashgrid/equilibrium/nplayer_pure.h"
 #include "nashgrid/equilibrium/nplayer_solver.h"
 #include "nashgrid/equilibrium/nplayer_support.h"
-#include "nashgrid/equilibrium/pure.h"
 #include "nashgrid/equilibrium/support_enumeration.h"
 #include "nashgrid/equilibrium/verify.h"
 #include "nashgrid/equilibrium/vertex_enumeration.h"
@@ -47,7 +47,7 @@ struct SolveArgs {
 // One solved game, already formatted.
 struct Outcome {
   std::string file, error, text;
-  SourceLocation where;  // of the error, when known
+  SourceLocation where;    // of the error, when known
   std::string incomplete;  // why the list is incomplete (a bound of --method all was hit)
   nlohmann::json json;
 };
@@ -94,6 +94,36 @@ void add_profiles(const std::vector<Equilibrium<T>>& eqs, const char* tag, Outco
     list.push_back({{"strategies", strategies}, {"payoffs", payoffs}});
   }
   out.json["equilibria"] = list;
+}
+
+// The pure equilibria, written straight from their profiles: the lines and JSON of
+// add_profiles(pure_equilibria(g)) without a dense strategy vector per equilibrium (on a
+// 100000 x 2 game each is 100,002 numbers: 1.3 GB and 9 s for 92 equilibria). Found by one
+// pass per player (linear in the profiles).
+void add_pure_profiles(const NormalFormGame<Rational>& g, bool exact, bool json, Outcome& out) {
+  PureEquilibriumMarks marks;
+  nlohmann::json list = nlohmann::json::array();
+  for (const std::size_t k : marks.find(g)) {
+    const auto a = g.profile(k);
+    std::string line = "NE";
+    nlohmann::json strategies = nlohmann::json::array(), payoffs = nlohmann::json::array();
+    for (int p = 0; p < g.num_players(); ++p) {
+      line.reserve(line.size() + 2 * static_cast<std::size_t>(g.num_actions(p)));
+      nlohmann::json js = nlohmann::json::array();
+      for (int b = 0; b < g.num_actions(p); ++b) {
+        line += b == a[p] ? ",1" : ",0";
+        if (json)
+          js.push_back(exact ? nlohmann::json(b == a[p] ? "1" : "0") : nlohmann::json(b == a[p] ? 1.0 : 0.0));
+      }
+      if (json) {
+        strategies.push_back(std::move(js));
+        payoffs.push_back(exact ? jnum(g.payoff(k, p)) : jnum(nearest_double(g.payoff(k, p))));
+      }
+    }
+    out.text += line + "\n";
+    if (json) list.push_back({{"strategies", std::move(strategies)}, {"payoffs", std::move(payoffs)}});
+  }
+  out.json["equilibria"] = std::move(list);
 }
 
 Bimatrix<Rational> two_players(const NormalFormGame<Rational>& g, const std::string& file,
@@ -199,11 +229,12 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
       // every format (and the exit code is 4).
       if (m == "all" && (a.time_limit > 0 || a.max_vertices > 0)) out.json["complete"] = stopped_by.empty();
       if (!stopped_by.empty()) {
-        const std::string bound = stopped_by == "--time-limit" ? fmt::format("--time-limit {}", a.time_limit)
-                                                               : fmt::format("--max-vertices {}", a.max_vertices);
+        const std::string bound = stopped_by == "--time-limit"
+                                      ? fmt::format("--time-limit {}", a.time_limit)
+                                      : fmt::format("--max-vertices {}", a.max_vertices);
         out.incomplete = fmt::format(
-            "incomplete: stopped by {} after {} bases; the {} equilibria found are only part of the list", bound,
-            bases, eqs.size());
+            "incomplete: stopped by {} after {} bases; the {} equilibria found are only part of the list",
+            bound, bases, eqs.size());
         out.text += "# " + out.incomplete + "\n";
         out.json["stopped_by"] = stopped_by;
         out.json["bases_visited"] = bases;
@@ -248,10 +279,7 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
       out.json["restarts"] = r.restarts;
       out.json["pivots"] = r.pivots;
     } else if (m == "pure") {
-      if (a.exact)
-        add_profiles(pure_equilibria(g), "NE", out);
-      else
-        add_profiles(rounded(pure_equilibria(g)), "NE", out);
+      add_pure_profiles(g, a.exact, a.format == "json", out);
     } else if (m == "minimax") {
       two_players(g, file, m);
       const auto z = solve_zero_sum(gd);

@@ -153,8 +153,10 @@ TEST(SolveCommand, AllStopsAtItsBoundsWithAPartialResult) {
   const auto at = out.find(tail);
   ASSERT_NE(at, std::string::npos) << out;
   EXPECT_EQ(out.find('\n', at), out.size() - 1);  // the last line
-  for (std::size_t line = 0; line < at; line = out.find('\n', line) + 1) EXPECT_EQ(out.substr(line, 3), "NE,");
-  EXPECT_EQ(note.rfind("nashgrid: note: " + file + ": incomplete: stopped by --max-vertices 3000", 0), 0u) << note;
+  for (std::size_t line = 0; line < at; line = out.find('\n', line) + 1)
+    EXPECT_EQ(out.substr(line, 3), "NE,");
+  EXPECT_EQ(note.rfind("nashgrid: note: " + file + ": incomplete: stopped by --max-vertices 3000", 0), 0u)
+      << note;
   EXPECT_EQ(note.find('\n'), note.size() - 1) << note;
   auto [jcode, jout, jnote] = run_split(file + " --method all --max-vertices 3000 --format json");
   EXPECT_EQ(jcode, 4);

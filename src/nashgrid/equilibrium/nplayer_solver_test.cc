@@ -48,6 +48,42 @@ TEST(PureEquilibriumMarks, AgreesWithTheDirectCheck) {
   }
 }
 
+// pure_equilibria (what `solve --method pure` prints) takes the one-pass marks now (issue 10,
+// item 15b: the direct check was quadratic on m x 2 games): the same equilibria, strategies and
+// payoffs as the direct check, exact (rationals) and in doubles, on tall, wide and square
+// games with and without ties.
+TEST(PureEquilibria, SameAsTheDirectCheckOnEveryShape) {
+  Rng rng(12);
+  for (int t = 0; t < 300; ++t) {
+    std::vector<int> a;
+    if (t % 3 == 0) {
+      a = {1 + static_cast<int>(rng.uniform_int(40)), 2};  // m x 2
+    } else if (t % 3 == 1) {
+      a = {2, 1 + static_cast<int>(rng.uniform_int(40))};  // 2 x m
+    } else {
+      a.resize(2 + rng.uniform_int(3));
+      for (int& k : a) k = 1 + static_cast<int>(rng.uniform_int(4));
+    }
+    const auto g = random_game(rng, a, t % 2 == 0);
+    const auto q = to_rational(g);
+    const auto expect = pure_equilibrium_profiles(q);
+    const auto got = pure_equilibria(q);
+    const auto got_d = pure_equilibria(g);
+    ASSERT_EQ(got.size(), expect.size()) << t;
+    ASSERT_EQ(got_d.size(), expect.size()) << t;
+    for (std::size_t e = 0; e < expect.size(); ++e) {
+      const auto prof = q.profile(expect[e]);
+      for (int p = 0; p < q.num_players(); ++p) {
+        std::vector<Rational> pure(q.num_actions(p), Rational(0));
+        pure[prof[p]] = 1;
+        EXPECT_EQ(got[e].strategies[p], pure) << t;
+        EXPECT_EQ(got[e].payoffs[p], q.payoff(expect[e], p)) << t;
+        EXPECT_EQ(got_d[e].payoffs[p], g.payoff(expect[e], p)) << t;
+      }
+    }
+  }
+}
+
 TEST(NplayerSolver, MatchingCycleHasTheUniqueMixedEquilibrium) {
   // Player 0 wants to match 1, 1 to match 2, 2 to differ from 0: no pure equilibrium, and the
   // only equilibrium is everyone (1/2, 1/2) (if anyone played pure, everyone would).

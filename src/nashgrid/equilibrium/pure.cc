@@ -1,6 +1,7 @@
 #include "nashgrid/equilibrium/pure.h"
 
 #include "nashgrid/core/rational.h"
+#include "nashgrid/equilibrium/nplayer_pure.h"
 
 namespace nashgrid {
 
@@ -31,7 +32,10 @@ std::vector<std::size_t> pure_equilibrium_profiles(const NormalFormGame<T>& game
 template <class T>
 std::vector<Equilibrium<T>> pure_equilibria(const NormalFormGame<T>& game) {
   std::vector<Equilibrium<T>> out;
-  for (std::size_t k : pure_equilibrium_profiles(game)) {
+  // One pass per player (linear in the profiles); the direct check above is quadratic on
+  // m x 2 games (100000 x 2: over a minute and 3 GB).
+  PureEquilibriumMarks marks;
+  for (std::size_t k : marks.find(game)) {
     Equilibrium<T> e;
     const auto a = game.profile(k);
     for (int p = 0; p < game.num_players(); ++p) {

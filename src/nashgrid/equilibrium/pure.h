@@ -14,7 +14,10 @@ namespace nashgrid {
 template <class T>
 std::vector<Equilibrium<T>> pure_equilibria(const NormalFormGame<T>& game);
 
-// The profile indices of the same, without building strategies.
+// The profile indices of the same, without building strategies, by the direct check of every
+// deviation from every profile: the definition, for tests. Its work is the number of profiles
+// times the sum of the action counts (quadratic on m x 2 games); pure_equilibria and
+// PureEquilibriumMarks (nplayer_pure.h) take one pass per player.
 template <class T>
 std::vector<std::size_t> pure_equilibrium_profiles(const NormalFormGame<T>& game);
 

@@ -129,14 +129,14 @@ class ReverseSearch {
     ++stats.bases;
     const std::string after = " after " + std::to_string(stats.bases) + " bases";
     if (control.max_vertices != 0 && stats.bases > control.max_vertices)
-      throw EnumerationStopped("the enumeration reached its bound of " + std::to_string(control.max_vertices) +
-                                   " bases",
-                               EnumerationStopped::kMaxVertices, stats.bases - 1);
+      throw EnumerationStopped(
+          "the enumeration reached its bound of " + std::to_string(control.max_vertices) + " bases",
+          EnumerationStopped::kMaxVertices, stats.bases - 1);
     if ((stats.bases & 255) != 0) return;
     if (control.deadline != std::chrono::steady_clock::time_point{} &&
         std::chrono::steady_clock::now() >= control.deadline)
-      throw EnumerationStopped("the enumeration reached its time limit" + after, EnumerationStopped::kTimeLimit,
-                               stats.bases);
+      throw EnumerationStopped("the enumeration reached its time limit" + after,
+                               EnumerationStopped::kTimeLimit, stats.bases);
     if (control.keep_going && !control.keep_going(stats.bases))
       throw EnumerationStopped("the enumeration was stopped" + after, EnumerationStopped::kKeepGoing,
                                stats.bases);

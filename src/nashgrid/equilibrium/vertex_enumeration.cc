@@ -297,9 +297,10 @@ std::vector<Equilibrium<Rational>> extreme_equilibria(const Bimatrix<Rational>& 
                                                       const EnumerationControl& control) {
   check_size(game.rows, game.cols);
   // A bound on bases or time is kept by the reverse search only (it stops with what it found).
-  const bool bounded = control.max_vertices != 0 || control.deadline != std::chrono::steady_clock::time_point{} ||
-                       control.keep_going;
-  if (bounded || use_reverse_search(game.rows, game.cols)) return extreme_equilibria_reverse_search(game, control);
+  const bool bounded = control.max_vertices != 0 ||
+                       control.deadline != std::chrono::steady_clock::time_point{} || control.keep_going;
+  if (bounded || use_reverse_search(game.rows, game.cols))
+    return extreme_equilibria_reverse_search(game, control);
   return exact_equilibria(game);
 }
 

@@ -59,20 +59,7 @@ nlohmann::json jnum(const Rational& v) { return to_string(v); }
 
 // Without --exact, games read from a file (exact numbers) are still solved exactly by the
 // two-player methods, and the results rounded once to the nearest double: correct to the
-// last digit, unlike a floating-point solve.
-std::vector<Equilibrium<double>> rounded(const std::vector<Equilibrium<Rational>>& eqs) {
-  std::vector<Equilibrium<double>> out;
-  for (const auto& e : eqs) {
-    Equilibrium<double> d;
-    for (const auto& s : e.strategies) {
-      d.strategies.emplace_back();
-      for (const auto& v : s) d.strategies.back().push_back(nearest_double(v));
-    }
-    for (const auto& v : e.payoffs) d.payoffs.push_back(nearest_double(v));
-    out.push_back(std::move(d));
-  }
-  return out;
-}
+// last digit, unlike a floating-point solve (nearest_doubles).
 
 template <class T>
 void add_profiles(const std::vector<Equilibrium<T>>& eqs, const char* tag, Outcome& out) {
@@ -224,7 +211,7 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
       if (a.exact)
         add_profiles(eqs, "NE", out);
       else
-        add_profiles(rounded(eqs), "NE", out);
+        add_profiles(nearest_doubles(eqs), "NE", out);
       // With a bound, JSON says whether the list is complete; a list cut short says so in
       // every format (and the exit code is 4).
       if (m == "all" && (a.time_limit > 0 || a.max_vertices > 0)) out.json["complete"] = stopped_by.empty();
@@ -245,7 +232,7 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
         if (a.exact)
           add_profiles(support_enumeration(b), "NE", out);
         else
-          add_profiles(rounded(support_enumeration(b)), "NE", out);
+          add_profiles(nearest_doubles(support_enumeration(b)), "NE", out);
       } else {
         if (a.exact)
           throw InputError(SourceLocation{file, 0, 0, "--exact"},

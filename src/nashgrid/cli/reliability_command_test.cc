@@ -148,6 +148,17 @@ TEST(ReliabilityCommand, EveryErrorIsOneLineWithItsPosition) {
   EXPECT_EQ(json[1]["equilibria"].size(), 2u) << j.out;
 }
 
+// Item 16: found by fuzz/fuzz_scenario.cc, a 77-byte scenario file starting with ',' made
+// `validate` loop in yaml-cpp for ever (3.8 GB after 20 s).
+TEST(ReliabilityCommand, YamlThatLoopedYamlCppIsAnError) {
+  for (const char* text : {",}", ", cou 3}\ng_scen: \x1e\x1e\x1erkom.scen, cou 3}\n"}) {
+    const auto path = write_temp("comma.yaml", text);
+    const auto r = run("validate " + path, 20);
+    EXPECT_EQ(r.code, 2) << text << ": " << r.out;
+    EXPECT_TRUE(one_line(r.out)) << r.out;
+  }
+}
+
 // Item 5: goal 1e400 failed later with no file name; 1e308 wrote inf / null and exited 0.
 TEST(ReliabilityCommand, NumbersThatOverflowDoublesAreRefusedAtLoad) {
   for (const std::string& big : {std::string("1e400"), std::string("1e308")}) {

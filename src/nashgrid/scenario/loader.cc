@@ -1,10 +1,12 @@
 #include "nashgrid/scenario/loader.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -26,6 +28,46 @@ constexpr int kMaxCells = 100000;
 // magnitude: with the discount below 1 in double too, every value the double computations
 // form stays below 1e100 / (1 - discount) < 1e117, far from overflow.
 const Rational kMaxMagnitude = Rational(mpz_class("1" + std::string(100, '0')));
+
+// Where the second YAML document of `text` starts, if it has one. Not YAML::LoadAll: yaml-cpp
+// 0.7's loops for ever, allocating without bound, on a document that starts with ',' (",}"
+// took 3.8 GB in 20 s; yaml-cpp issue 1040, found by fuzz/fuzz_scenario.cc): the events of at
+// most two documents are read here, and the first is loaded with YAML::Load.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  int documents = 0;
+  std::optional<YAML::Mark> second;
+  void OnDocumentStart(const YAML::Mark&) override { ++documents; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { node(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override {
+    node(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& m) {
+    if (documents == 2 && !second) second = m;
+  }
+};
+
+std::optional<YAML::Mark> second_document(std::string_view text) {
+  std::istringstream in{std::string(text)};
+  YAML::Parser parser(in);
+  DocumentCounter counter;
+  if (!parser.HandleNextDocument(counter) || !parser.HandleNextDocument(counter)) return std::nullopt;
+  return counter.second ? counter.second : YAML::Mark{};
+}
 
 class Loader {
  public:
@@ -730,18 +772,16 @@ Scenario Loader::load(std::string_view text) {
   }
   YAML::Node root;
   try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(std::string(text));
-    if (docs.size() > 1) {
+    root = YAML::Load(std::string(text));
+    if (const auto second = root.IsMap() ? second_document(text) : std::nullopt) {
       // A second document ("---" then more) would be silently ignored: refuse it.
       SourceLocation w{source_, 0, 0, ""};
-      const YAML::Mark m = docs[1].Mark();
-      if (m.line >= 0) {
-        w.line = m.line + 1;
-        w.column = m.column + 1;
+      if (second->line >= 0) {
+        w.line = second->line + 1;
+        w.column = second->column + 1;
       }
       throw InputError(w, "a second YAML document: a scenario file holds one (remove the '---' line)");
     }
-    if (!docs.empty()) root = docs[0];
   } catch (const YAML::Exception& e) {
     SourceLocation w{source_, 0, 0, ""};
     if (e.mark.line >= 0) {

@@ -192,6 +192,16 @@ TEST(LoaderErrors, SecondYamlDocument) {
   EXPECT_NO_THROW(load_scenario_text(std::string("---\n") + kBase, "ok.yaml"));
 }
 
+// Found by fuzz/fuzz_scenario.cc: yaml-cpp 0.7's LoadAll looped for ever, allocating, on a
+// document that starts with ',' (",}" took 3.8 GB in 20 s in `validate`). Such text is a syntax
+// error or not a mapping now, at once; a second document after one is still found.
+TEST(LoaderErrors, CommaDocumentEndsWithAnError) {
+  for (const char* text : {",", ",}", ",]", " ,}", ",\n}", ", cou 3}\ng: \x1e\x1erkom.scen, cou 3}\n"}) {
+    EXPECT_THROW(load_scenario_text(text, "comma.yaml"), InputError) << text;
+  }
+  expect_error(std::string(kBase) + "---\n,}\n", {17, 1, "", "a second YAML document"});
+}
+
 TEST(LoaderErrors, UnknownSetParameter) {
   try {
     load_scenario_text(kBase, "tiny.yaml", {{"pp", 1}});

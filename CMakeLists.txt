@@ -34,7 +34,9 @@ option(NASHGRID_PYTHON "Build the Python module nashgrid._nashgrid (pybind11)" $
 add_compile_options(-Wall -Wextra -Wpedantic -Werror)
 # g++ 12 reports -Wrestrict on ordinary std::string concatenation at -O2 (GCC bug 105651,
 # fixed in 13); it is a false positive, so that one warning is off.
-add_compile_options(-Wno-restrict)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 if(NASHGRID_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

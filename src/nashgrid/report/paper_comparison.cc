@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 
 #include "nashgrid/analysis/policy_evaluation.h"
@@ -113,6 +114,32 @@ std::string comparison_findings_text(const std::vector<PaperComparison>& rows) {
 
 namespace {
 
+// The sweep a published threshold names: its parameter, its state and its range.
+SweepOptions published_sweep(const json& th, const std::string& where) {
+  SweepOptions so;
+  so.param = th.at("param");
+  so.states = {th.at("state").get<std::string>()};
+  auto f = parse_rational(th.at("from").get<std::string>()),
+       t = parse_rational(th.at("to").get<std::string>()),
+       st = parse_rational(th.at("step").get<std::string>());
+  if (!f || !t || !st) throw InputError({where, 0, 0, "from/to/step"}, "bad sweep range");
+  so.from = *f;
+  so.to = *t;
+  so.step = *st;
+  return so;
+}
+
+// The scenario compiled with `param` set to x (the other overrides kept).
+std::function<StochasticGame(const Rational&)> compile_at(const std::string& scenario,
+                                                          const ParamOverrides& overrides,
+                                                          const std::string& param) {
+  return [scenario, overrides, param](const Rational& x) {
+    ParamOverrides ov = overrides;
+    ov[param] = x;
+    return compile(load_scenario(scenario, ov));
+  };
+}
+
 // A hand condition of the paper ("B_2 >= 50 iff q >= 1/299"): with the given joint action held
 // at the state, where the player's best deviation starts or stops paying, computed exactly
 // over the sweep, beside the published bound; where they differ, what the player's value and
@@ -120,26 +147,15 @@ namespace {
 PaperComparison compare_play_threshold(const std::string& scenario, const ParamOverrides& overrides,
                                        const json& th) {
   const std::string where = std::string(kPublishedSource) + " " + scenario + ".play_thresholds";
-  const std::string param = th.at("param"), label = th.at("state");
+  const SweepOptions so = published_sweep(th, where);
+  const std::string& param = so.param;
+  const std::string& label = so.states[0];
   const int player = th.at("player").get<int>() - 1;
   std::vector<std::string> play;
   for (const auto& a : th.at("play")) play.push_back(a.get<std::string>());
-  SweepOptions so;
-  so.param = param;
-  so.states = {label};
-  auto f = parse_rational(th.at("from").get<std::string>()),
-       t = parse_rational(th.at("to").get<std::string>()),
-       st = parse_rational(th.at("step").get<std::string>());
   auto pub = parse_rational(th.at("published").get<std::string>());
-  if (!f || !t || !st || !pub) throw InputError({where, 0, 0, "from/to/step/published"}, "bad number");
-  so.from = *f;
-  so.to = *t;
-  so.step = *st;
-  auto make = [&](const Rational& x) {
-    ParamOverrides ov = overrides;
-    ov[param] = x;
-    return compile(load_scenario(scenario, ov));
-  };
+  if (!pub) throw InputError({where, 0, 0, "published"}, "bad number");
+  const auto make = compile_at(scenario, overrides, param);
   std::string held = "(";
   for (std::size_t k = 0; k < play.size(); ++k) held += (k ? ", " : "") + play[k];
   held += ")";
@@ -197,24 +213,133 @@ PaperComparison compare_play_threshold(const std::string& scenario, const ParamO
   return cmp;
 }
 
-}  // namespace
+// A published threshold: where the selected equilibrium at the state changes over the sweep,
+// beside the published value (null: the claim that it never changes in the range).
+PaperComparison compare_threshold(const std::string& scenario, const ParamOverrides& overrides,
+                                  const json& th) {
+  const SweepOptions so = published_sweep(th, std::string(kPublishedSource) + " " + scenario + ".thresholds");
+  const std::string& param = so.param;
+  const std::string& label = so.states[0];
+  auto res = sweep(compile_at(scenario, overrides, param), so);
+  PaperComparison cmp;
+  cmp.what = th.value("what", "threshold") + " [" + param + " swept " + to_string(so.from) + ".." +
+             to_string(so.to) + "]";
+  cmp.state = label;
+  cmp.published = th.at("published").is_null() ? "no change" : th.at("published").get<std::string>();
+  auto pub = parse_rational(cmp.published);
+  bool match = th.at("published").is_null() && res.thresholds.empty();
+  for (const auto& x : res.thresholds) {
+    cmp.ours += (cmp.ours.empty() ? "" : "; ") +
+                (x.exact ? to_string(*x.exact) : fmt::format("{:.10g}", x.value)) + " " + x.before + " -> " +
+                x.after;
+    if (pub && x.exact && *x.exact == *pub) match = true;
+  }
+  if (cmp.ours.empty()) cmp.ours = "no change of the selected equilibrium in the range";
+  cmp.differs = !match;
+  cmp.reason =
+      match ? "agrees exactly"
+            : "the equilibrium at this state changes where shown (or nowhere in the range), not at the "
+              "published value";
+  // A claim of no change is about every equilibrium, not only the selected one: where the
+  // set of stage equilibria at the state changes, say where.
+  if (th.at("published").is_null()) {
+    std::string set_changes;
+    for (const auto* list : {&res.set_thresholds, &res.repeated_thresholds})
+      for (const auto& x : *list) set_changes += (set_changes.empty() ? "" : "; ") + x.change;
+    if (!set_changes.empty()) {
+      cmp.ours += "; but " + set_changes;
+      cmp.differs = true;
+      cmp.reason = "the selected equilibrium does not change, as claimed, but the set of equilibria at (" +
+                   label + ") does: an equilibrium the selection hides appears or vanishes where shown";
+    }
+  }
+  return cmp;
+}
 
-std::vector<PaperComparison> compare_with_paper(const std::string& scenario, const ParamOverrides& overrides,
-                                                const StochasticGame& g, const Certificate& c) {
-  const std::string path = kPublishedSource;
-  const json& data = published_data();
-  if (!data.contains(scenario))
-    throw InputError({path, 0, 0, scenario},
-                     "no published values for this scenario (only paper-1 and paper-2 have them)");
-  const double beta = g.discount();
-  const int n = g.num_players();
-  std::vector<PaperComparison> out;
-  auto state_of = [&](const std::string& label, const std::string& field) {
-    auto s = g.find_state_by_label(label);
-    if (!s) throw InputError({path, 0, 0, field}, "no state " + label + " in " + scenario);
+// The comparisons that read the solved game: published values, Q-table cells and claims
+// about the stage equilibria of a state.
+class SolvedGameComparison {
+ public:
+  SolvedGameComparison(const std::string& scenario, const StochasticGame& g, const Certificate& c,
+                       std::vector<PaperComparison>& out)
+      : scenario_(scenario), g_(g), c_(c), out_(out), n_(g.num_players()) {}
+
+  void values(const json& list) {
+    for (const auto& v : list) {
+      std::string label = v.at("state");
+      StateId s = state_of(label, scenario_ + ".values");
+      int p = v.at("player").get<int>() - 1;
+      if (p < 0 || p >= n_) continue;
+      add(v.value("what", "value"), label, c_.values[static_cast<std::size_t>(s) * n_ + p],
+          v.at("published"));
+    }
+  }
+
+  void q_cells(const json& list) {
+    for (const auto& t : list) {
+      std::string label = t.at("state");
+      StateId s = state_of(label, scenario_ + ".q");
+      auto q = state_q_exact(g_, s, c_.values);
+      std::vector<int> local;
+      bool ok = true;
+      for (int p = 0; p < n_ && ok; ++p) {
+        std::string name = t.at("actions").at(p);
+        auto legal = g_.legal_actions(s, p);
+        auto it =
+            std::find_if(legal.begin(), legal.end(), [&](auto a) { return g_.action_names()[a] == name; });
+        if (it == legal.end()) ok = false;
+        local.push_back(static_cast<int>(it - legal.begin()));
+      }
+      std::string what = t.value("what", "Q") + " (" + t.at("actions").at(0).get<std::string>() + ", " +
+                         t.at("actions").at(1).get<std::string>() + ")";
+      if (!ok) {
+        out_.push_back({what, label, "-", t.at("published").dump(),
+                        "the paper's action is not a legal move here", true});
+        continue;
+      }
+      int j = g_.joint_index(s, local);
+      // One row per table cell: the players' numbers side by side.
+      std::size_t first = out_.size();
+      for (int p = 0; p < n_; ++p)
+        add(what, label, q[static_cast<std::size_t>(j) * n_ + p], t.at("published").at(p));
+      merge_rows(first);
+    }
+  }
+
+  void claims(const json& list) {
+    for (const auto& cl : list) {
+      std::string label = cl.at("state");
+      StateId s = state_of(label, scenario_ + ".claims");
+      StageTable t = stage_table(g_, c_, s);
+      int pure = 0;
+      std::string names;
+      for (const auto& e : t.equilibria) {
+        if (!is_pure(e)) continue;
+        ++pure;
+        names += (names.empty() ? "" : ", ") + describe_strategies(g_, s, e.strategies);
+      }
+      int claimed = cl.at("pure_equilibria").get<int>();
+      PaperComparison cmp{cl.value("what", "claim") + ": pure stage equilibria",
+                          label,
+                          std::to_string(pure),
+                          std::to_string(claimed),
+                          "",
+                          pure != claimed};
+      cmp.reason = pure == claimed ? "agrees"
+                                   : "the exact table has " + std::to_string(pure) + " pure equilibria" +
+                                         (names.empty() ? "" : ": " + names);
+      out_.push_back(cmp);
+    }
+  }
+
+ private:
+  StateId state_of(const std::string& label, const std::string& field) const {
+    auto s = g_.find_state_by_label(label);
+    if (!s) throw InputError({kPublishedSource, 0, 0, field}, "no state " + label + " in " + scenario_);
     return *s;
-  };
-  auto add = [&](const std::string& what, const std::string& label, const Rational& ours, const json& pub) {
+  }
+
+  void add(const std::string& what, const std::string& label, const Rational& ours, const json& pub) {
     PaperComparison cmp;
     cmp.what = what;
     cmp.state = label;
@@ -222,7 +347,7 @@ std::vector<PaperComparison> compare_with_paper(const std::string& scenario, con
     if (pub.is_null()) {
       cmp.published = "(no number: a formula)";
       cmp.reason = "the paper gives only a formula here";
-      out.push_back(cmp);
+      out_.push_back(cmp);
       return;
     }
     std::string text = pub.is_string() ? pub.get<std::string>() : pub.dump();
@@ -231,6 +356,7 @@ std::vector<PaperComparison> compare_with_paper(const std::string& scenario, con
     if (!p) {
       cmp.reason = "unreadable published value";
     } else {
+      const double beta = g_.discount();
       double unit = unit_of(text);
       if (text.find('/') != std::string::npos) {
         cmp.differs = *p != ours;
@@ -240,136 +366,54 @@ std::vector<PaperComparison> compare_with_paper(const std::string& scenario, con
         cmp.reason = difference_reason(ours, nearest_double(*p), unit, beta);
       }
     }
-    out.push_back(cmp);
-  };
-  const json& sc = data[scenario];
-  for (const auto& v : sc.value("values", json::array())) {
-    std::string label = v.at("state");
-    StateId s = state_of(label, scenario + ".values");
-    int p = v.at("player").get<int>() - 1;
-    if (p < 0 || p >= n) continue;
-    add(v.value("what", "value"), label, c.values[static_cast<std::size_t>(s) * n + p], v.at("published"));
+    out_.push_back(cmp);
   }
-  for (const auto& t : sc.value("q", json::array())) {
-    std::string label = t.at("state");
-    StateId s = state_of(label, scenario + ".q");
-    auto q = state_q_exact(g, s, c.values);
-    std::vector<int> local;
-    bool ok = true;
-    for (int p = 0; p < n && ok; ++p) {
-      std::string name = t.at("actions").at(p);
-      auto legal = g.legal_actions(s, p);
-      auto it = std::find_if(legal.begin(), legal.end(), [&](auto a) { return g.action_names()[a] == name; });
-      if (it == legal.end()) ok = false;
-      local.push_back(static_cast<int>(it - legal.begin()));
-    }
-    std::string what = t.value("what", "Q") + " (" + t.at("actions").at(0).get<std::string>() + ", " +
-                       t.at("actions").at(1).get<std::string>() + ")";
-    if (!ok) {
-      out.push_back(
-          {what, label, "-", t.at("published").dump(), "the paper's action is not a legal move here", true});
-      continue;
-    }
-    int j = g.joint_index(s, local);
-    // One row per table cell: the players' numbers side by side.
-    std::size_t first = out.size();
-    for (int p = 0; p < n; ++p)
-      add(what, label, q[static_cast<std::size_t>(j) * n + p], t.at("published").at(p));
-    PaperComparison merged = out[first];
+
+  // The rows from `first` on (one per player of a table cell) become one row; where the
+  // players' reasons differ, the reason names the robots whose numbers differ.
+  void merge_rows(std::size_t first) {
+    PaperComparison merged = out_[first];
     bool same_reason = true;
-    for (std::size_t k = first + 1; k < out.size(); ++k) {
-      merged.ours += ", " + out[k].ours;
-      merged.published += ", " + out[k].published;
-      merged.differs = merged.differs || out[k].differs;
-      same_reason = same_reason && out[k].reason == out[first].reason;
+    for (std::size_t k = first + 1; k < out_.size(); ++k) {
+      merged.ours += ", " + out_[k].ours;
+      merged.published += ", " + out_[k].published;
+      merged.differs = merged.differs || out_[k].differs;
+      same_reason = same_reason && out_[k].reason == out_[first].reason;
     }
-    if (!same_reason) {  // name the robots whose numbers differ, and why
+    if (!same_reason) {
       merged.reason.clear();
-      for (std::size_t k = first; k < out.size(); ++k)
-        if (out[k].differs)
+      for (std::size_t k = first; k < out_.size(); ++k)
+        if (out_[k].differs)
           merged.reason += (merged.reason.empty() ? "" : "; ") + std::string("robot ") +
-                           std::to_string(k - first + 1) + ": " + out[k].reason;
+                           std::to_string(k - first + 1) + ": " + out_[k].reason;
     }
-    out.resize(first);
-    out.push_back(merged);
+    out_.resize(first);
+    out_.push_back(merged);
   }
-  for (const auto& cl : sc.value("claims", json::array())) {
-    std::string label = cl.at("state");
-    StateId s = state_of(label, scenario + ".claims");
-    StageTable t = stage_table(g, c, s);
-    int pure = 0;
-    std::string names;
-    for (const auto& e : t.equilibria) {
-      if (!is_pure(e)) continue;
-      ++pure;
-      names += (names.empty() ? "" : ", ") + describe_strategies(g, s, e.strategies);
-    }
-    int claimed = cl.at("pure_equilibria").get<int>();
-    PaperComparison cmp{cl.value("what", "claim") + ": pure stage equilibria",
-                        label,
-                        std::to_string(pure),
-                        std::to_string(claimed),
-                        "",
-                        pure != claimed};
-    cmp.reason = pure == claimed ? "agrees"
-                                 : "the exact table has " + std::to_string(pure) + " pure equilibria" +
-                                       (names.empty() ? "" : ": " + names);
-    out.push_back(cmp);
-  }
-  for (const auto& th : sc.value("thresholds", json::array())) {
-    std::string param = th.at("param"), label = th.at("state");
-    SweepOptions so;
-    so.param = param;
-    so.states = {label};
-    auto f = parse_rational(th.at("from").get<std::string>()),
-         t = parse_rational(th.at("to").get<std::string>()),
-         st = parse_rational(th.at("step").get<std::string>());
-    if (!f || !t || !st) throw InputError({path, 0, 0, scenario + ".thresholds"}, "bad sweep range");
-    so.from = *f;
-    so.to = *t;
-    so.step = *st;
-    auto res = sweep(
-        [&](const Rational& x) {
-          ParamOverrides ov = overrides;
-          ov[param] = x;
-          return compile(load_scenario(scenario, ov));
-        },
-        so);
-    PaperComparison cmp;
-    cmp.what = th.value("what", "threshold") + " [" + param + " swept " + to_string(so.from) + ".." +
-               to_string(so.to) + "]";
-    cmp.state = label;
-    // A null published value is the claim that the equilibrium never changes in the range.
-    cmp.published = th.at("published").is_null() ? "no change" : th.at("published").get<std::string>();
-    auto pub = parse_rational(cmp.published);
-    bool match = th.at("published").is_null() && res.thresholds.empty();
-    for (const auto& x : res.thresholds) {
-      cmp.ours += (cmp.ours.empty() ? "" : "; ") +
-                  (x.exact ? to_string(*x.exact) : fmt::format("{:.10g}", x.value)) + " " + x.before +
-                  " -> " + x.after;
-      if (pub && x.exact && *x.exact == *pub) match = true;
-    }
-    if (cmp.ours.empty()) cmp.ours = "no change of the selected equilibrium in the range";
-    cmp.differs = !match;
-    cmp.reason =
-        match ? "agrees exactly"
-              : "the equilibrium at this state changes where shown (or nowhere in the range), not at the "
-                "published value";
-    // A claim of no change is about every equilibrium, not only the selected one: where the
-    // set of stage equilibria at the state changes, say where.
-    if (th.at("published").is_null()) {
-      std::string set_changes;
-      for (const auto* list : {&res.set_thresholds, &res.repeated_thresholds})
-        for (const auto& x : *list) set_changes += (set_changes.empty() ? "" : "; ") + x.change;
-      if (!set_changes.empty()) {
-        cmp.ours += "; but " + set_changes;
-        cmp.differs = true;
-        cmp.reason = "the selected equilibrium does not change, as claimed, but the set of equilibria at (" +
-                     label + ") does: an equilibrium the selection hides appears or vanishes where shown";
-      }
-    }
-    out.push_back(cmp);
-  }
+
+  const std::string& scenario_;
+  const StochasticGame& g_;
+  const Certificate& c_;
+  std::vector<PaperComparison>& out_;
+  const int n_;
+};
+
+}  // namespace
+
+std::vector<PaperComparison> compare_with_paper(const std::string& scenario, const ParamOverrides& overrides,
+                                                const StochasticGame& g, const Certificate& c) {
+  const json& data = published_data();
+  if (!data.contains(scenario))
+    throw InputError({kPublishedSource, 0, 0, scenario},
+                     "no published values for this scenario (only paper-1 and paper-2 have them)");
+  const json& sc = data[scenario];
+  std::vector<PaperComparison> out;
+  SolvedGameComparison solved(scenario, g, c, out);
+  solved.values(sc.value("values", json::array()));
+  solved.q_cells(sc.value("q", json::array()));
+  solved.claims(sc.value("claims", json::array()));
+  for (const auto& th : sc.value("thresholds", json::array()))
+    out.push_back(compare_threshold(scenario, overrides, th));
   for (const auto& th : sc.value("play_thresholds", json::array()))
     out.push_back(compare_play_threshold(scenario, overrides, th));
   return out;

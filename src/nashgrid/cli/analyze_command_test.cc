@@ -7,28 +7,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "nashgrid/cli/test_command.h"
 #include "nashgrid/core/rational.h"
 
 namespace nashgrid {
 namespace {
 
-struct CommandResult {
-  int code = -1;
-  std::string out;
-};
-
-CommandResult run(const std::string& args) {
-  std::string cmd = std::string(NASHGRID_BINARY) + " " + args + " 2>&1";
-  CommandResult r;
-  FILE* f = popen(cmd.c_str(), "r");
-  if (!f) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), f)) > 0) r.out.append(buf.data(), n);
-  int status = pclose(f);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using CommandResult = test::CommandRun;
+CommandResult run(const std::string& args) { return test::run_nashgrid(args); }
 
 Rational exact(const nlohmann::json& j) { return *parse_rational(j.get<std::string>()); }
 

@@ -8,25 +8,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "nashgrid/cli/test_command.h"
+
 namespace nashgrid {
 namespace {
 
-struct CommandResult {
-  int code = -1;
-  std::string out;
-};
-
+using CommandResult = test::CommandRun;
 CommandResult run(const std::string& args, bool with_stderr = true) {
-  std::string cmd = std::string(NASHGRID_BINARY) + " " + args + (with_stderr ? " 2>&1" : " 2>/dev/null");
-  CommandResult r;
-  FILE* f = popen(cmd.c_str(), "r");
-  if (!f) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), f)) > 0) r.out.append(buf.data(), n);
-  int status = pclose(f);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return test::run_nashgrid(args, with_stderr ? test::Streams::kMerged : test::Streams::kStdoutOnly);
 }
 
 std::string room(int n) {

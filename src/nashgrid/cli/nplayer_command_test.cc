@@ -8,17 +8,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "nashgrid/cli/test_command.h"
+
 namespace {
 
 std::string run(const std::string& args, int& code) {
-  const std::string cmd = std::string(NASHGRID_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t k = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), k);
-  const int status = pclose(p);
-  code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
+  auto r = nashgrid::test::run_nashgrid(args);
+  code = r.code;
+  return r.out;
 }
 
 TEST(NplayerCommands, ThreeRobotsInAnOpenRoomAnalyzeAndCertify) {

@@ -10,24 +10,15 @@
 #include <fstream>
 #include <string>
 
+#include "nashgrid/cli/test_command.h"
+
 namespace {
 
-struct Run {
-  int code;
-  std::string out;  // stdout and stderr together
-};
+using nashgrid::test::Streams;
 
-// Runs `nashgrid ARGS` through the shell (so ARGS may redirect), under a time limit.
-// Without `merge`, ARGS redirect the streams themselves.
-Run run(const std::string& args, int seconds = 120, bool merge = true) {
-  const std::string cmd = "timeout " + std::to_string(seconds) + " " + std::string(NASHGRID_BINARY) + " " +
-                          args + (merge ? " 2>&1" : "");
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t k = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), k);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
+// `nashgrid ARGS` under a time limit; without `merge`, ARGS redirect the streams themselves.
+nashgrid::test::CommandRun run(const std::string& args, int seconds = 120, bool merge = true) {
+  return nashgrid::test::run_nashgrid(args, merge ? Streams::kMerged : Streams::kAsGiven, seconds);
 }
 
 std::filesystem::path temp_dir() {

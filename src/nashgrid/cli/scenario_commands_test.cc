@@ -7,32 +7,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "nashgrid/cli/test_command.h"
+
 namespace {
 
-struct CommandResult {
-  int code;
-  std::string out;
-  std::string err;
-};
+using CommandResult = nashgrid::test::CommandRun;
+using nashgrid::test::read_whole;
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
+// `nashgrid ARGS` from the source tree (scenario paths relative to it), stdout and stderr apart.
 CommandResult run(const std::string& args) {
-  static int counter = 0;
-  auto dir = std::filesystem::temp_directory_path() /
-             ("nashgrid_cli_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  std::filesystem::create_directories(dir);
-  std::string cmd = std::string("cd '") + NASHGRID_SOURCE_DIR + "' && '" + NASHGRID_BINARY + "' " + args +
-                    " >'" + (dir / "out").string() + "' 2>'" + (dir / "err").string() + "'";
-  int status = std::system(cmd.c_str());
-  CommandResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir / "out"), slurp(dir / "err")};
-  std::filesystem::remove_all(dir);
-  return r;
+  return nashgrid::test::run_nashgrid(args, nashgrid::test::Streams::kSeparate, 600, NASHGRID_SOURCE_DIR);
 }
 
 bool contains(const std::string& text, const std::string& part) {
@@ -152,7 +136,7 @@ TEST(ScenarioCommands, ImportScenWritesAScenarioThatLoads) {
   const std::string out = (dir / "sub" / "room3.yaml").string();
   CommandResult r = run("import-scen scenarios/maps/room.scen --robots 3 -o " + out);
   ASSERT_EQ(r.code, 0) << r.err;
-  const std::string yaml = slurp(out);
+  const std::string yaml = read_whole(out);
   EXPECT_TRUE(contains(yaml, "robots:\n  - {start: x0y0, goals: x4y0}")) << yaml;
   EXPECT_TRUE(contains(yaml, "stay_action: true, end: all")) << yaml;
   // The map is named relative to the written file, so the file loads from anywhere.

@@ -7,24 +7,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "nashgrid/cli/test_command.h"
 #include "nashgrid/core/random.h"
 #include "nashgrid/equilibrium/vertex_enumeration.h"
 
 namespace {
 
-struct Run {
-  int code;
-  std::string out;
-};
-
-Run run(const std::string& args) {
-  const std::string cmd = std::string(NASHGRID_BINARY) + " solve " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t k = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), k);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
+nashgrid::test::CommandRun run(const std::string& args) {
+  return nashgrid::test::run_nashgrid("solve " + args);
 }
 
 std::string data(const std::string& name) {

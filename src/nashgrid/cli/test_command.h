@@ -39,15 +39,23 @@ inline std::string read_whole(const std::filesystem::path& p) {
 inline CommandRun run_nashgrid(const std::string& args, Streams streams = Streams::kMerged, int seconds = 600,
                                const std::string& cwd = "") {
   static int counter = 0;
-  const auto err_file = std::filesystem::temp_directory_path() /
-                        ("nashgrid_command_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + "timeout " + std::to_string(seconds) + " '" +
-                    NASHGRID_BINARY + "' " + args;
+  const auto err_file =
+      std::filesystem::temp_directory_path() /
+      ("nashgrid_command_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  std::string cmd = (cwd.empty() ? "" : "cd '" + cwd + "' && ") + "timeout " + std::to_string(seconds) +
+                    " '" + NASHGRID_BINARY + "' " + args;
   switch (streams) {
-    case Streams::kMerged: cmd += " 2>&1"; break;
-    case Streams::kSeparate: cmd += " 2>'" + err_file.string() + "'"; break;
-    case Streams::kStdoutOnly: cmd += " 2>/dev/null"; break;
-    case Streams::kAsGiven: break;
+    case Streams::kMerged:
+      cmd += " 2>&1";
+      break;
+    case Streams::kSeparate:
+      cmd += " 2>'" + err_file.string() + "'";
+      break;
+    case Streams::kStdoutOnly:
+      cmd += " 2>/dev/null";
+      break;
+    case Streams::kAsGiven:
+      break;
   }
   CommandRun r;
   FILE* p = popen(cmd.c_str(), "r");

@@ -163,6 +163,7 @@ int main(int argc, char** argv) {
       if (e.name != nullptr && std::strcmp(e.name, argv[1]) == 0) named = e.name;
   for (auto& e : entries)
     if (named == nullptr || e.name == nullptr || e.name == named) e.setup(app);
+  int code = 0;  // a subcommand's own, when it reported its failures itself
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -175,8 +176,8 @@ int main(int argc, char** argv) {
         what = "field '" + what.substr(0, colon) + "'" + what.substr(colon);
     std::cerr << "nashgrid: error: " << escape_control(what) << " (see --help)\n";
     return 2;
-  } catch (const cli::ReportedFailure&) {
-    return 2;
+  } catch (const cli::ReportedFailure& e) {
+    code = e.code;
   } catch (const Interrupted& e) {
     return failed(128 + e.signal(), std::string("nashgrid: ") + e.what(), true);
   } catch (const InputError& e) {
@@ -201,5 +202,5 @@ int main(int argc, char** argv) {
               << (err ? std::string(": ") + std::strerror(err) : "") << "\n";
     return 2;
   }
-  return 0;
+  return code;
 }

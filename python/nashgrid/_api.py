@@ -85,7 +85,9 @@ def analyze(
 ) -> Analysis:
     """Solves a scenario exactly, as ``nashgrid analyze`` does: Nash value iteration under the
     stage-equilibrium ``selection`` rule (first[:K], welfare, maxmin, own:P, random:SEED;
-    default first:0), the exact certificate, NashConv, and the equilibria found under the
+    default first:0, and when that reaches no fixed point the next rule that is certified, as
+    the command does: ``selection`` then names the rule analyzed), the exact certificate,
+    NashConv, and the equilibria found under the
     other rules (``search``: None runs it when no ``selection`` is given and the game has at
     most 20000 states, as the command does; True / False as --search / --no-search).
     ``max_iterations`` is the sweep budget of each rule (0: the command's default).

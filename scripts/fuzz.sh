@@ -5,6 +5,7 @@
 # Usage: scripts/fuzz.sh [SECONDS per target, default 60] [BUILD_DIR, default build-fuzz] [TARGET...]
 # Exit 1 on any finding: a crash, a sanitizer report (leaks included), an input that runs more
 # than 10 s (a hang) or needs more than 2 GB; the input is kept in BUILD_DIR/findings/.
+# libFuzzer's random choices start from NASHGRID_FUZZ_SEED (default 1): the same run each time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs="${1:-60}"
@@ -34,7 +35,7 @@ for t in "${targets[@]}"; do
   echo "== fuzz_$t for ${secs} s ($(ls "$corpus" | wc -l) inputs in $corpus)"
   # In an empty folder: a scenario that imports a relative file finds nothing of ours.
   if (cd "$dir/run" && "$dir/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 \
-        -malloc_limit_mb=2048 -max_len=16384 -print_final_stats=1 \
+        -malloc_limit_mb=2048 -max_len=16384 -seed="${NASHGRID_FUZZ_SEED:-1}" -print_final_stats=1 \
         -artifact_prefix="$dir/findings/$t-" "$corpus") >"$dir/fuzz_$t.log" 2>&1; then
     grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb)" "$dir/fuzz_$t.log" | tr '\n' ' '; echo
   else

@@ -169,6 +169,29 @@ CeObjective objective_of(const std::string& s) {
   return CeObjective::kLibertarian;
 }
 
+// When --time-limit ends an enumeration started now (the epoch: no limit).
+std::chrono::steady_clock::time_point deadline_of(const SolveArgs& a) {
+  if (!(a.time_limit > 0)) return {};
+  return std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                std::chrono::duration<double>(a.time_limit));
+}
+
+// With a bound given, JSON says whether the list is complete; a list cut short by one says so
+// in every format (and the exit code is 4). `steps` counts what the enumeration went through.
+void mark_bounded(const SolveArgs& a, bool bounded, const std::string& stopped_by, std::uint64_t steps,
+                  const char* what, std::size_t found, Outcome& out) {
+  if (bounded) out.json["complete"] = stopped_by.empty();
+  if (stopped_by.empty()) return;
+  const std::string bound = stopped_by == "--time-limit" ? fmt::format("--time-limit {}", a.time_limit)
+                                                         : fmt::format("--max-vertices {}", a.max_vertices);
+  out.incomplete =
+      fmt::format("incomplete: stopped by {} after {} {}; the {} equilibria found are only part of the list",
+                  bound, steps, what, found);
+  out.text += "# " + out.incomplete + "\n";
+  out.json["stopped_by"] = stopped_by;
+  out.json[std::string(what) == "bases" ? "bases_visited" : "support_pairs_checked"] = steps;
+}
+
 Outcome solve_one(const std::string& file, const SolveArgs& a) {
   Outcome out;
   out.file = file;
@@ -190,10 +213,7 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
       EnumerationControl control;
       control.max_memory = a.max_memory_mib << 20;
       control.max_vertices = a.max_vertices;
-      if (a.time_limit > 0)
-        control.deadline = std::chrono::steady_clock::now() +
-                           std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                               std::chrono::duration<double>(a.time_limit));
+      control.deadline = deadline_of(a);
       std::vector<Equilibrium<Rational>> eqs;
       std::uint64_t bases = 0;
       std::string stopped_by;
@@ -212,27 +232,26 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
         add_profiles(eqs, "NE", out);
       else
         add_profiles(nearest_doubles(eqs), "NE", out);
-      // With a bound, JSON says whether the list is complete; a list cut short says so in
-      // every format (and the exit code is 4).
-      if (m == "all" && (a.time_limit > 0 || a.max_vertices > 0)) out.json["complete"] = stopped_by.empty();
-      if (!stopped_by.empty()) {
-        const std::string bound = stopped_by == "--time-limit"
-                                      ? fmt::format("--time-limit {}", a.time_limit)
-                                      : fmt::format("--max-vertices {}", a.max_vertices);
-        out.incomplete = fmt::format(
-            "incomplete: stopped by {} after {} bases; the {} equilibria found are only part of the list",
-            bound, bases, eqs.size());
-        out.text += "# " + out.incomplete + "\n";
-        out.json["stopped_by"] = stopped_by;
-        out.json["bases_visited"] = bases;
-      }
+      if (m == "all")
+        mark_bounded(a, a.time_limit > 0 || a.max_vertices > 0, stopped_by, bases, "bases", eqs.size(), out);
     } else if (m == "support") {
       if (g.num_players() == 2) {
         const auto b = to_bimatrix(g);
+        std::vector<Equilibrium<Rational>> eqs;
+        std::uint64_t pairs = 0;
+        std::string stopped_by;
+        try {
+          eqs = support_enumeration(b, deadline_of(a));
+        } catch (EnumerationStopped& stop) {
+          eqs = std::move(stop.found);
+          pairs = stop.bases;
+          stopped_by = "--time-limit";
+        }
         if (a.exact)
-          add_profiles(support_enumeration(b), "NE", out);
+          add_profiles(eqs, "NE", out);
         else
-          add_profiles(nearest_doubles(support_enumeration(b)), "NE", out);
+          add_profiles(nearest_doubles(eqs), "NE", out);
+        mark_bounded(a, a.time_limit > 0, stopped_by, pairs, "pairs of supports", eqs.size(), out);
       } else {
         if (a.exact)
           throw InputError(SourceLocation{file, 0, 0, "--exact"},
@@ -395,8 +414,9 @@ const bool registered = register_command(60, "solve", [](CLI::App& app) {
                   "MiB that --method all may hold per game (0: no limit); games of 11 or more actions per "
                   "player are enumerated by reverse search, whose memory does not grow with the vertices");
   cmd->add_option("--time-limit", a->time_limit,
-                  "seconds --method all may take per game (0: no limit); when it is reached, the equilibria "
-                  "found so far are printed, marked incomplete, and the exit code is 4")
+                  "seconds --method all (and support on two players) may take per game (0: no limit); when "
+                  "it is reached, the equilibria found so far are printed, marked incomplete, and the exit "
+                  "code is 4")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-vertices", a->max_vertices,
                   "bases (vertices of the best-response polytope, with degenerate ones counted per basis) "

@@ -157,6 +157,14 @@ TEST(SolveCommand, AllStopsAtItsBoundsWithAPartialResult) {
   auto [tcode, tout, tnote] = run_split(file + " --method all --exact --time-limit 0.5");
   EXPECT_EQ(tcode, 4) << tout << tnote;
   EXPECT_NE(tout.find("# incomplete: stopped by --time-limit 0.5 after "), std::string::npos) << tout;
+  // The support enumeration of two players (every pair of supports: C(40, 20) of them here).
+  auto [scode, sout, snote] = run_split(file + " --method support --exact --time-limit 0.3 --format json");
+  EXPECT_EQ(scode, 4) << snote;
+  const auto sj = nlohmann::json::parse(sout);
+  EXPECT_EQ(sj["complete"], false);
+  EXPECT_EQ(sj["stopped_by"], "--time-limit");
+  EXPECT_GT(sj["support_pairs_checked"].get<long>(), 0);
+  EXPECT_NE(snote.find("pairs of supports; the "), std::string::npos) << snote;
   // Bounds that are not reached: the same lines as without them.
   const std::string small = data("von_stengel_3x2.nfg") + " --method all --exact";
   auto [c0, plain, n0] = run_split(small);
@@ -166,6 +174,11 @@ TEST(SolveCommand, AllStopsAtItsBoundsWithAPartialResult) {
   EXPECT_EQ(bounded, plain);
   auto [c2, jb, n2] = run_split(small + " --max-vertices 100000 --format json");
   EXPECT_EQ(nlohmann::json::parse(jb)["complete"], true);
+  const std::string support = data("von_stengel_3x2.nfg") + " --method support --exact";
+  auto [c3, splain, n3] = run_split(support);
+  auto [c4, sbounded, n4] = run_split(support + " --time-limit 60");
+  EXPECT_EQ(c4, 0) << n4;
+  EXPECT_EQ(sbounded, splain);
   std::remove(file.c_str());
   std::remove(err.c_str());
 }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "nashgrid/core/random.h"
+#include "nashgrid/equilibrium/support_enumeration.h"
 #include "nashgrid/equilibrium/verify.h"
 #include "nashgrid/equilibrium/vertex_enumeration.h"
 
@@ -172,6 +173,26 @@ TEST(ReverseSearch, BoundsStopWithWhatWasFound) {
   } catch (const EnumerationStopped& stop) {
     EXPECT_EQ(stop.reason, EnumerationStopped::kTimeLimit);
     EXPECT_EQ(stop.bases, 256u);
+  }
+}
+
+// The same for the support enumeration of two players (issue 10, item 15c): a deadline stops
+// it (checked every 64 pairs of supports) with the equilibria of the pairs it went through, a
+// prefix of the complete list; a deadline far away changes nothing.
+TEST(SupportEnumeration, DeadlineStopsWithAPrefixOfTheList) {
+  Rng rng(22);
+  const auto g = random_game(rng, 9, 9, 1);
+  const auto full = support_enumeration(g);
+  ASSERT_GT(full.size(), 1u);
+  EXPECT_EQ(str(support_enumeration(g, std::chrono::steady_clock::now() + std::chrono::hours(1))), str(full));
+  try {
+    support_enumeration(g, std::chrono::steady_clock::now());
+    ADD_FAILURE() << "no stop";
+  } catch (const EnumerationStopped& stop) {
+    EXPECT_EQ(stop.reason, EnumerationStopped::kTimeLimit);
+    EXPECT_EQ(stop.bases, 64u);
+    ASSERT_LE(stop.found.size(), full.size());
+    EXPECT_EQ(str(stop.found), str({full.begin(), full.begin() + static_cast<long>(stop.found.size())}));
   }
 }
 

@@ -1,9 +1,12 @@
 #include "nashgrid/equilibrium/support_enumeration.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <numeric>
 
 #include "nashgrid/core/error.h"
+#include "nashgrid/equilibrium/reverse_search.h"
 
 namespace nashgrid {
 
@@ -74,8 +77,23 @@ void detail::combinations(int n, int k, std::vector<std::vector<int>>& out) {
   }
 }
 
+namespace {
+
+// The next k-subset of {0, ..., n-1} after c (sorted) in lexicographic order; false after the
+// last. In place: the subsets of a large side are never all held (C(30, 15) is 155 million).
+bool next_subset(std::vector<int>& c, int n) {
+  const int k = static_cast<int>(c.size());
+  int i = k - 1;
+  while (i >= 0 && c[i] == n - k + i) --i;
+  if (i < 0) return false;
+  ++c[i];
+  for (int j = i + 1; j < k; ++j) c[j] = c[j - 1] + 1;
+  return true;
+}
+
 template <class T>
-std::vector<Equilibrium<T>> support_enumeration(const Bimatrix<T>& g) {
+std::vector<Equilibrium<T>> enumerate_supports(const Bimatrix<T>& g,
+                                               std::chrono::steady_clock::time_point deadline) {
   const int m = g.rows, n = g.cols;
   if (m <= 0 || n <= 0) throw Error("support_enumeration: the game has no actions");
   T tol = T(0);
@@ -90,14 +108,26 @@ std::vector<Equilibrium<T>> support_enumeration(const Bimatrix<T>& g) {
     tol = 1e-9 * (hi - lo > 0 ? hi - lo : 1.0);
   }
   std::vector<Equilibrium<T>> out;
-  std::vector<std::vector<int>> rows, cols;
   std::vector<T> x, y;
-  T v, w;
+  T v = T(0), w = T(0);
+  std::uint64_t pairs = 0;
+  const bool bounded = deadline != std::chrono::steady_clock::time_point{};
   for (int k = 1; k <= std::min(m, n); ++k) {
-    detail::combinations(m, k, rows);
-    detail::combinations(n, k, cols);
-    for (const auto& I : rows)
-      for (const auto& J : cols) {
+    std::vector<int> I(k);
+    std::iota(I.begin(), I.end(), 0);
+    do {
+      std::vector<int> J(k);
+      std::iota(J.begin(), J.end(), 0);
+      do {
+        if (bounded && (++pairs & 63) == 0 && std::chrono::steady_clock::now() >= deadline) {
+          if constexpr (std::is_same_v<T, Rational>) {
+            EnumerationStopped stop("the support enumeration reached its time limit after " +
+                                        std::to_string(pairs) + " pairs of supports",
+                                    EnumerationStopped::kTimeLimit, pairs);
+            stop.found = std::move(out);
+            throw stop;
+          }
+        }
         // y on J makes the row player indifferent over I; x on I does it for the column over J.
         if (!indifference<T>(
                 J, I, [&](int j, int i) { return g.A(i, j); }, tol, y, v))
@@ -127,9 +157,22 @@ std::vector<Equilibrium<T>> support_enumeration(const Bimatrix<T>& g) {
         if (!ok) continue;
         e.payoffs = {v, w};
         out.push_back(std::move(e));
-      }
+      } while (next_subset(J, n));
+    } while (next_subset(I, m));
   }
   return out;
+}
+
+}  // namespace
+
+template <class T>
+std::vector<Equilibrium<T>> support_enumeration(const Bimatrix<T>& g) {
+  return enumerate_supports(g, std::chrono::steady_clock::time_point{});
+}
+
+std::vector<Equilibrium<Rational>> support_enumeration(const Bimatrix<Rational>& g,
+                                                       std::chrono::steady_clock::time_point deadline) {
+  return enumerate_supports(g, deadline);
 }
 
 template std::vector<Equilibrium<double>> support_enumeration(const Bimatrix<double>&);

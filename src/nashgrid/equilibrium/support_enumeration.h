@@ -7,6 +7,7 @@
 // extreme_equilibria() (vertex_enumeration.h) for the complete set.
 #pragma once
 
+#include <chrono>
 #include <vector>
 
 #include "nashgrid/core/rational.h"
@@ -19,6 +20,11 @@ namespace nashgrid {
 // 1e-9 relative to the payoff range.
 template <class T>
 std::vector<Equilibrium<T>> support_enumeration(const Bimatrix<T>& game);
+// The same, exact, stopped at a steady-clock deadline (checked every 64 pairs of supports; the
+// epoch: none) with EnumerationStopped (reverse_search.h, kTimeLimit), which carries the
+// equilibria found until then.
+std::vector<Equilibrium<Rational>> support_enumeration(const Bimatrix<Rational>& game,
+                                                       std::chrono::steady_clock::time_point deadline);
 
 namespace detail {
 // All ways of choosing `k` of `n` items (0..n-1), each sorted, in lexicographic order; shared

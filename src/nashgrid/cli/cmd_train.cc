@@ -42,6 +42,7 @@ void run_train(const TrainArgs& a) {
   try {
     exact =
         std::make_unique<ExactReference>(exact_reference(game, config.learner.selection, a.learning.eq_tol));
+    if (!exact->note.empty()) std::cerr << "nashgrid: note: " << exact->note << "\n";
   } catch (const SolverError& e) {
     std::cerr << "nashgrid: warning: no exact reference (" << e.what()
               << "); sup-norm and equilibrium match left out\n";

@@ -6,7 +6,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
+#include "nashgrid/analysis/nash_value_iteration.h"
 #include "nashgrid/analysis/test_games.h"
 #include "nashgrid/core/atomic_file.h"
 #include "nashgrid/core/error.h"
@@ -98,6 +101,34 @@ TEST(Statistics, BootstrapAgreesWithTheTIntervalOnASymmetricSample) {
   EXPECT_NEAR(b.high, t.high, 0.15 * half);
   EXPECT_LE(b.low, b.mean);
   EXPECT_GE(b.high, b.mean);
+}
+
+// A room of the analyze soak test where value iteration under first:0 cycles: the reference
+// is then the fixed point of the first fallback rule that has one (as analyze picks it), and
+// says so; its start-state table is that rule's, computed again here.
+TEST(Training, ExactReferenceFallsBackToTheNextRuleWithAFixedPoint) {
+  const StochasticGame g =
+      compile(load_scenario(std::string(NASHGRID_SOURCE_DIR) + "/tests/data/scenarios/soak-4.yaml"));
+  NashValueIterationOptions o;
+  o.selection = SelectionRule::parse("first:0");
+  ASSERT_FALSE(nash_value_iteration(g, o).converged);  // the premise of the test
+  const ExactReference ref = exact_reference(g, o.selection);
+  ASSERT_NE(ref.rule, "first:0");
+  EXPECT_NE(ref.note.find("no fixed point under first:0"), std::string::npos) << ref.note;
+  EXPECT_NE(ref.note.find(ref.rule), std::string::npos) << ref.note;
+  o.selection = SelectionRule::parse(ref.rule);
+  const auto vi = nash_value_iteration(g, o);
+  ASSERT_TRUE(vi.converged);
+  const StateId s0 = g.start_state();
+  const std::size_t n = static_cast<std::size_t>(g.num_players());
+  const std::vector<double> q(
+      vi.q.begin() + static_cast<long>(g.joint_offset(s0) * n),
+      vi.q.begin() + static_cast<long>((g.joint_offset(s0) + g.num_joint_actions(s0)) * n));
+  EXPECT_EQ(ref.start_q, q);
+  // A rule that converges keeps itself as the reference, with no note.
+  const ExactReference same = exact_reference(g, o.selection);
+  EXPECT_EQ(same.rule, ref.rule);
+  EXPECT_TRUE(same.note.empty());
 }
 
 // The corridor game with k1 = k2 = 1 is one step long: from (a0, b0) the only joint action

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string_view>
 
+#include "nashgrid/analysis/equilibrium_search.h"
 #include "nashgrid/analysis/nash_value_iteration.h"
 #include "nashgrid/core/error.h"
 #include "nashgrid/equilibrium/verify.h"
@@ -70,12 +71,29 @@ std::vector<double> start_q_under(const StochasticGame& game, const SelectionRul
 ExactReference exact_reference(const StochasticGame& game, const SelectionRule& selection,
                                double relative_tolerance, bool other_rules) {
   ExactReference ref;
+  ref.rule = selection.name();
   ref.start_q = start_q_under(game, selection);
-  if (ref.start_q.empty())
-    throw SolverError("Nash value iteration did not converge under " + selection.name() +
-                      ": no exact reference for the learning metrics");
+  if (ref.start_q.empty()) {
+    const std::size_t limit = game.num_states() > 20000 ? 2 : 0;
+    std::string tried;
+    for (const auto& rule : fallback_selection_rules(game, selection, limit)) {
+      tried += (tried.empty() ? "" : ", ") + rule.name();
+      ref.start_q = start_q_under(game, rule);
+      if (ref.start_q.empty()) continue;
+      ref.rule = rule.name();
+      ref.note = "Nash value iteration reaches no fixed point under " + selection.name() +
+                 "; the exact reference is the fixed point under " + rule.name();
+      break;
+    }
+    if (ref.start_q.empty())
+      throw SolverError("Nash value iteration did not converge under " + selection.name() +
+                        (tried.empty() ? "" : " nor under " + tried) +
+                        ": no exact reference for the learning metrics");
+  }
   ref.relative_tolerance = relative_tolerance;
-  if (!other_rules || game.num_states() > 200000) return ref;
+  // Every other rule is a run of value iteration as long as the first: on big games (room-4:
+  // 28,016 states, 2.56 M joint actions, ~20 s per rule) only the reference's rule is run.
+  if (!other_rules || game.num_states() > 200000 || game.total_joint_actions() > 2000000) return ref;
   std::vector<SelectionRule> rules;
   const StateId s0 = game.start_state();
   int labels = 0;

@@ -36,12 +36,18 @@ struct ExactReference {
   // reaches under the other selection rules (first:K for every label K, welfare, maxmin,
   // own:P); the "nearest" metrics compare with all of them and start_q.
   std::vector<std::vector<double>> other_start_q;
+  // The rule whose fixed point start_q is: the learner's, or, when value iteration under it
+  // reaches none, the first of analyze's fallback rules that does (note says so).
+  std::string rule;
+  std::string note;
 };
 
 // The reference from Nash value iteration (analysis/nash_value_iteration.h) with the given
-// selection rule (use the learner's, so both pick equilibria alike); throws SolverError when
-// value iteration does not converge.
-// With `other_rules`, also fills other_start_q (games of at most 200,000 states).
+// selection rule (use the learner's, so both pick equilibria alike); when value iteration
+// does not converge under it, the fallback rules of `analyze` (fallback_selection_rules: at
+// most two on games of more than 20,000 states) are tried in order; throws SolverError when
+// none converges.
+// With `other_rules`, also fills other_start_q (games of at most 200,000 states and 2 M joint actions).
 ExactReference exact_reference(const StochasticGame& game, const SelectionRule& selection,
                                double relative_tolerance = 1e-2, bool other_rules = true);
 

@@ -302,7 +302,9 @@ void write_more_robots_section(ReproductionContext& ctx) {
       }
       TrainingConfig c;
       c.learner.algorithm = Algorithm::kIndependentQ;
-      c.steps = 400000;
+      // 400,000 steps left NashConv near 40; 2,000,000 (about 20 s of steps, 84 k episodes)
+      // reach 0 under `train room-4 --algo iql --exploit-prob 0.5` with the default seed.
+      c.steps = 2000000;
       c.metrics_every = c.steps;
       c.exploit_prob = 0.5;
       c.seed = Rng::derive_seed(ctx.options.seed, 397);

@@ -1,9 +1,11 @@
 // nashgrid: game-theoretic multi-robot motion on grids (see README.md).
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -72,6 +74,20 @@ int failed(int code, const std::string& line, bool every_rank_alike) {
   }
   std::cerr << line << "\n";
   return code;
+}
+
+// NASHGRID_MPI_STATS=1: every rank says, at its end, what it received from the others and its
+// peak memory (docs/scaling.md measures with it).
+void report_rank_stats() {
+  if (world().size() == 1 || std::getenv("NASHGRID_MPI_STATS") == nullptr) return;
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  const std::string text = "nashgrid rank " + std::to_string(world().rank()) + " of " +
+                           std::to_string(world().size()) + ": received " +
+                           std::to_string(world().bytes_received()) + " bytes in collectives, peak RSS " +
+                           std::to_string(u.ru_maxrss / 1024) + " MiB\n";
+  if (::write(error_fd, text.data(), text.size()) < 0) {
+  }
 }
 
 // Ranks other than 0 compute what rank 0 computes (or their share of it) but say nothing:
@@ -147,6 +163,7 @@ int main(int argc, char** argv) {
       if (e.name != nullptr && std::strcmp(e.name, argv[1]) == 0) named = e.name;
   for (auto& e : entries)
     if (named == nullptr || e.name == nullptr || e.name == named) e.setup(app);
+  int code = 0;  // a subcommand's own, when it reported its failures itself
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -159,8 +176,8 @@ int main(int argc, char** argv) {
         what = "field '" + what.substr(0, colon) + "'" + what.substr(colon);
     std::cerr << "nashgrid: error: " << escape_control(what) << " (see --help)\n";
     return 2;
-  } catch (const cli::ReportedFailure&) {
-    return 2;
+  } catch (const cli::ReportedFailure& e) {
+    code = e.code;
   } catch (const Interrupted& e) {
     return failed(128 + e.signal(), std::string("nashgrid: ") + e.what(), true);
   } catch (const InputError& e) {
@@ -174,6 +191,9 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return failed(70, "nashgrid: internal error: " + escape_control(e.what()), false);
   }
+#ifdef NASHGRID_WITH_MPI
+  report_rank_stats();
+#endif
   // A result that did not reach stdout (a full disk, a closed pipe, /dev/full) is not a success.
   std::cout.flush();
   if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
@@ -182,5 +202,5 @@ int main(int argc, char** argv) {
               << (err ? std::string(": ") + std::strerror(err) : "") << "\n";
     return 2;
   }
-  return 0;
+  return code;
 }

@@ -11,24 +11,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "nashgrid/cli/test_command.h"
+
 namespace {
 
-struct Run {
-  int code;
-  std::string out;  // stdout and stderr together
-};
+using nashgrid::test::Streams;
 
-// Runs `nashgrid ARGS` through the shell (so ARGS may redirect), under a time limit.
-// Without `merge`, ARGS redirect the streams themselves.
-Run run(const std::string& args, int seconds = 120, bool merge = true) {
-  const std::string cmd = "timeout " + std::to_string(seconds) + " " + std::string(NASHGRID_BINARY) + " " +
-                          args + (merge ? " 2>&1" : "");
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t k = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), k);
-  const int status = pclose(p);
-  return {WEXITSTATUS(status), out};
+// `nashgrid ARGS` under a time limit; without `merge`, ARGS redirect the streams themselves.
+nashgrid::test::CommandRun run(const std::string& args, int seconds = 120, bool merge = true) {
+  return nashgrid::test::run_nashgrid(args, merge ? Streams::kMerged : Streams::kAsGiven, seconds);
 }
 
 std::filesystem::path temp_dir() {
@@ -146,6 +137,17 @@ TEST(ReliabilityCommand, EveryErrorIsOneLineWithItsPosition) {
   EXPECT_EQ(json[0]["column"], 7);
   EXPECT_EQ(std::string(json[0]["error"]).rfind(payoff, 0), 0u) << j.out;
   EXPECT_EQ(json[1]["equilibria"].size(), 2u) << j.out;
+}
+
+// Item 16: found by fuzz/fuzz_scenario.cc, a 77-byte scenario file starting with ',' made
+// `validate` loop in yaml-cpp for ever (3.8 GB after 20 s).
+TEST(ReliabilityCommand, YamlThatLoopedYamlCppIsAnError) {
+  for (const char* text : {",}", ", cou 3}\ng_scen: \x1e\x1e\x1erkom.scen, cou 3}\n"}) {
+    const auto path = write_temp("comma.yaml", text);
+    const auto r = run("validate " + path, 20);
+    EXPECT_EQ(r.code, 2) << text << ": " << r.out;
+    EXPECT_TRUE(one_line(r.out)) << r.out;
+  }
 }
 
 // Item 5: goal 1e400 failed later with no file name; 1e308 wrote inf / null and exited 0.

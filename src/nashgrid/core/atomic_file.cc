@@ -81,6 +81,7 @@ void write_file_atomically_in_pieces(const std::filesystem::path& path,
     if (ec || hops == 40) throw IoError("cannot resolve the link '" + path.string() + "'");
     target = to.is_absolute() ? to : target.parent_path() / to;
   }
+  ec.clear();  // symlink_status of a file not there yet leaves ENOENT in it
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
   if (ec) throw IoError("cannot create folder '" + target.parent_path().string() + "': " + ec.message());
   static std::atomic<unsigned> counter{0};

@@ -44,6 +44,18 @@ TEST(AtomicFileTargets, SymlinkIsWrittenThrough) {
   EXPECT_EQ(read_file(t.dir / "later.txt"), "made");
 }
 
+// A new file named without a folder (`analyze -o out.json`) in the current directory: the
+// link check's "no such file" was taken for a failure to create the folder ''.
+TEST(AtomicFileTargets, NewFileWithoutAFolderIsWritten) {
+  TempDir t;
+  const fs::path before = fs::current_path();
+  fs::current_path(t.dir);
+  EXPECT_NO_THROW(write_file_atomically("plain.json", "{}\n"));
+  EXPECT_NO_THROW(write_file_atomically("plain.json", "[]\n"));  // and replaced
+  fs::current_path(before);
+  EXPECT_EQ(read_file(t.dir / "plain.json"), "[]\n");
+}
+
 // Item 6: `analyze -o /dev/full` replaced the device node by a regular file (rename onto it).
 // A FIFO stands in for a device here: it must still be a FIFO afterwards, with the text read
 // from it, and /dev/full must give an error and stay a device.

@@ -8,6 +8,14 @@ std::pair<std::size_t, std::size_t> LevelExchange::part(std::size_t count) const
   return block_of(count, comm_.rank(), comm_.size());
 }
 
+void LevelExchange::gather_mine() {
+  std::size_t total = 0;
+  for (std::size_t c : counts_) total += c;
+  all_.resize(total);
+  comm_.allgatherv(std::span<const double>(mine_), std::span<const std::size_t>(counts_),
+                   std::span<double>(all_));
+}
+
 void LevelExchange::exchange(std::span<const StateId> level, std::vector<double>& fresh,
                              StationaryPolicy& policy, const std::function<void(std::size_t)>& foreign) {
   if (!shared()) return;
@@ -27,11 +35,7 @@ void LevelExchange::exchange(std::span<const StateId> level, std::vector<double>
     auto st = policy.state_strategies(level[k]);
     mine_.insert(mine_.end(), st.begin(), st.end());
   }
-  std::size_t total = 0;
-  for (std::size_t c : counts_) total += c;
-  all_.resize(total);
-  comm_.allgatherv(std::span<const double>(mine_), std::span<const std::size_t>(counts_),
-                   std::span<double>(all_));
+  gather_mine();
   const double* at = all_.data();
   for (std::size_t k = 0; k < level.size(); ++k) {
     auto st = policy.state_strategies(level[k]);
@@ -68,11 +72,7 @@ void LevelExchange::gather_q(std::span<const StateId> order, std::span<const std
   mine_.clear();
   for (StateId s : states[comm_.rank()])
     mine_.insert(mine_.end(), row(s), row(s) + static_cast<std::ptrdiff_t>(width(s)));
-  std::size_t total = 0;
-  for (std::size_t c : counts_) total += c;
-  all_.resize(total);
-  comm_.allgatherv(std::span<const double>(mine_), std::span<const std::size_t>(counts_),
-                   std::span<double>(all_));
+  gather_mine();
   const double* at = all_.data();
   for (int r = 0; r < K; ++r)
     for (StateId s : states[r]) {

@@ -33,6 +33,8 @@ class LevelExchange {
                 std::vector<double>& q);
 
  private:
+  // Every rank's mine_ (counts_[r] numbers from rank r) into all_, in rank order.
+  void gather_mine();
   const StochasticGame& game_;
   Communicator& comm_;
   std::vector<double> mine_, all_;

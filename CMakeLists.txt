@@ -41,13 +41,24 @@ if(NASHGRID_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The libFuzzer targets of fuzz/ (scripts/fuzz.sh): clang only; every layer is instrumented
+# for coverage (fuzzer-no-link) and built under ASan + UBSan, the targets link libFuzzer.
+option(NASHGRID_FUZZ "Build the libFuzzer targets of fuzz/ (clang; scripts/fuzz.sh)" OFF)
+if(NASHGRID_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "NASHGRID_FUZZ needs clang (scripts/fuzz.sh uses clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # The nashgrid command is linked statically (not under the sanitizers, which need shared
 # libraries): loading and relocating its 16 shared libraries (CLP, CoinUtils, LAPACK,
 # libgfortran, yaml-cpp, ...) took most of a small command's ~20 ms (docs/performance.md).
 # Every layer then links the static archives, which Debian ships for each dependency.
 option(NASHGRID_STATIC_COMMAND "Link the nashgrid command statically (fast start-up)" ON)
-if(NASHGRID_SANITIZE)
+if(NASHGRID_SANITIZE OR NASHGRID_FUZZ)
   set(NASHGRID_STATIC_COMMAND OFF)
 endif()
 
@@ -367,6 +378,9 @@ if(NASHGRID_BENCH)
 endif()
 
 # The Python package (python/CMakeLists.txt): after enable_testing(), for its tests.
+if(NASHGRID_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(NASHGRID_PYTHON)
   add_subdirectory(python)
 endif()

@@ -67,11 +67,6 @@ struct Analysis {
   }
 };
 
-// The default search (every rule: a solve and a certificate each) only up to this many states,
-// as cli/cmd_analyze.cc.
-constexpr StateId kDefaultSearchStates = 20000;
-constexpr std::size_t kBigGameFallbackRules = 2;
-
 std::shared_ptr<Analysis> analyze(GamePtr game, const std::string& scenario, const std::string& selection,
                                   bool selection_given, const std::vector<std::string>& state_labels,
                                   bool all_states, py::object search, int max_iterations) {

@@ -42,6 +42,12 @@ std::vector<SelectionRule> default_selection_rules(const StochasticGame& game);
 std::vector<SelectionRule> fallback_selection_rules(const StochasticGame& game, const SelectionRule& failed,
                                                     std::size_t limit = 0);
 
+// The default search (every rule: a solve and a certificate each) runs only up to this many
+// states (analyze, nashgrid.analyze); above it, when the default rule reaches no fixed point,
+// at most kBigGameFallbackRules more rules are tried (analyze, and train's exact reference).
+constexpr StateId kDefaultSearchStates = 20000;
+constexpr std::size_t kBigGameFallbackRules = 2;
+
 // Distinct results in order of first appearance. Two results are the same equilibrium when
 // their exact strategies agree on every state reachable from the start (what is played).
 // A rule already solved and certified (the command's own rule): reused, not solved again.

@@ -21,6 +21,7 @@
 #include <iostream>
 #include <memory>
 
+#include "nashgrid/analysis/equilibrium_search.h"
 #include "nashgrid/cli/command.h"
 #include "nashgrid/cli/scenario_args.h"
 #include "nashgrid/core/error.h"
@@ -29,11 +30,6 @@
 
 namespace nashgrid::cli {
 namespace {
-
-// The default search (every rule: a solve and a certificate each) only up to this many states.
-constexpr StateId kDefaultSearchStates = 20000;
-// Above it, when the default rule reaches no fixed point, at most this many more rules are tried.
-constexpr std::size_t kBigGameFallbackRules = 2;
 
 struct Options {
   ScenarioArgs scenario;

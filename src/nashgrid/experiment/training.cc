@@ -74,7 +74,7 @@ ExactReference exact_reference(const StochasticGame& game, const SelectionRule& 
   ref.rule = selection.name();
   ref.start_q = start_q_under(game, selection);
   if (ref.start_q.empty()) {
-    const std::size_t limit = game.num_states() > 20000 ? 2 : 0;
+    const std::size_t limit = game.num_states() > kDefaultSearchStates ? kBigGameFallbackRules : 0;
     std::string tried;
     for (const auto& rule : fallback_selection_rules(game, selection, limit)) {
       tried += (tried.empty() ? "" : ", ") + rule.name();

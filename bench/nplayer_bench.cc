@@ -1,5 +1,6 @@
 // n-player stage games (issue 11): one equilibrium of random 3- and 4-player games by the
-// n-player solver (pure pass, simplicial subdivision with restarts, Newton on the support),
+// n-player solver (pure pass, small supports in closed form, simplicial subdivision with
+// restarts, Newton on the support),
 // against the method StageSolver used before it (every pure profile checked, then the support
 // search) on the same games in the same run. Half the games have uniform payoffs in [0, 1),
 // half are degenerate (payoffs in {0, 1}). Each benchmark reports per-game percentiles
@@ -136,13 +137,28 @@ void BM_NplayerSolver(benchmark::State& st) {
   });
 }
 
-// The same games, a mixed equilibrium asked for (no pure pass): the simplicial path always runs.
+// The same games, a mixed equilibrium asked for (no pure pass) as StageSolver asks for one when
+// a stage game has no pure equilibrium: the small supports first, then the simplicial path.
 void BM_NplayerSolverMixed(benchmark::State& st) {
   const GamePool gs(shape(st), pool_size(2000), 11);
   NplayerSolver solver;
   NplayerOptions opt;
   opt.mixed_only = true;
+  opt.small_supports = true;
   run_pool(st, gs, "mixed", [&](const NormalFormGame<double>& g) {
+    auto r = solver.solve(g, opt);
+    return r.found ? r.strategies : StrategyProfile<double>{};
+  });
+}
+
+// The mixed path without the small-support pass (`nashgrid solve --method simpdiv`, and
+// StageSolver's mixed path before the pass): the simplicial path always runs.
+void BM_NplayerSolverSimpdiv(benchmark::State& st) {
+  const GamePool gs(shape(st), pool_size(2000), 11);
+  NplayerSolver solver;
+  NplayerOptions opt;
+  opt.mixed_only = true;
+  run_pool(st, gs, "simpdiv", [&](const NormalFormGame<double>& g) {
     auto r = solver.solve(g, opt);
     return r.found ? r.strategies : StrategyProfile<double>{};
   });
@@ -171,6 +187,12 @@ BENCHMARK(BM_NplayerSolver)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK(BM_NplayerSolverMixed)
+    ->Args({3, 4})
+    ->Args({3, 6})
+    ->Args({4, 4})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK(BM_NplayerSolverSimpdiv)
     ->Args({3, 4})
     ->Args({3, 6})
     ->Args({4, 4})

@@ -55,6 +55,21 @@ NplayerResult NplayerSolver::solve(const NormalFormGame<double>& game, const Npl
     }
   }
 
+  // The small supports (nplayer_small_support.h): first when asked for; else once, when a
+  // simplicial run first spends its pivot budget (a stall: some games keep every restart
+  // sequence near a point of regret ~1e-5 for millions of pivots).
+  bool small_tried = opt.small_supports;
+  auto small_supports = [&] {
+    std::vector<double> s;
+    if (!small_.find(game, tol, 3, s)) return false;
+    const double r = max_regret(game, off, s, u);
+    if (!(r <= tol)) return false;
+    res.small_support = true;
+    finish(s, r);
+    return true;
+  };
+  if (opt.small_supports && small_supports()) return res;
+
   std::vector<double> start(off[n]);
   for (int p = 0; p < n; ++p)
     for (int a = off[p]; a < off[p + 1]; ++a) start[a] = 1.0 / game.num_actions(p);
@@ -94,6 +109,10 @@ NplayerResult NplayerSolver::solve(const NormalFormGame<double>& game, const Npl
     ++res.restarts;
     res.pivots += path.pivots;
     if (!path.ended) {
+      if (!small_tried) {
+        small_tried = true;
+        if (small_supports()) return res;
+      }
       step = opt.step * kSteps[sequence++ % 5];
       for (int p = 0; p < n; ++p) {
         double sum = 0;

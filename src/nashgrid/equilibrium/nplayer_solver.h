@@ -1,12 +1,16 @@
 // One Nash equilibrium of an n-player normal-form game, by a method that always ends:
 //  1. the pure equilibria, exactly (nplayer_pure.h), linear in the number of profiles;
-//  2. if there is none (or a mixed one is asked for): simplicial subdivision with restarts
+//  2. if there is none (or a mixed one is asked for), and if asked for (small_supports), the
+//     supports on which every player plays one or two actions, solved in closed form
+//     (nplayer_small_support.h): random games almost always have such an equilibrium (if not
+//     asked for, they are tried once when a simplicial run of step 3 spends its budget);
+//  3. else simplicial subdivision with restarts
 //     (nplayer_simpdiv.h) from the centroid, the mesh halved at each restart; a run that spends
 //     its pivot budget starts a new sequence from another (seeded) interior point;
-//  3. after each restart, Newton's method on the support the approximate fixed point points
+//  4. after each restart, Newton's method on the support the approximate fixed point points
 //     to (nplayer_newton.h), which turns an approximation into an equilibrium accurate to the
 //     last digits when the guessed support is right;
-//  4. verification by regret of every profile returned: a profile is returned only if each
+//  5. verification by regret of every profile returned: a profile is returned only if each
 //     player's regret is within the tolerance.
 // certify() then states what is exact: a rational profile of zero regret (when the support
 // system has a rational solution near the one found), or else an exact rational upper bound
@@ -20,11 +24,13 @@
 #include "nashgrid/equilibrium/normal_form.h"
 #include "nashgrid/equilibrium/nplayer_pure.h"
 #include "nashgrid/equilibrium/nplayer_simpdiv.h"
+#include "nashgrid/equilibrium/nplayer_small_support.h"
 
 namespace nashgrid {
 
 struct NplayerOptions {
   bool mixed_only = false;          // skip the pure pass (ask for a mixed, possibly pure, profile)
+  bool small_supports = false;      // step 2 (StageSolver's hot path); off: `solve --method simpdiv`
   double tolerance = 1e-9;          // regret tolerance, relative to the game's payoff range
   int max_restarts = 400;           // over all sequences (the mesh halved at each restart of one)
   long max_pivots = 20000;          // per restart of the first sequence (x4 per sequence)
@@ -35,7 +41,8 @@ struct NplayerOptions {
 
 struct NplayerResult {
   bool found = false;
-  bool pure = false;  // from the pure pass
+  bool pure = false;           // from the pure pass
+  bool small_support = false;  // from the small-support pass (step 2)
   std::vector<std::vector<double>> strategies;
   std::vector<double> payoffs;
   double max_regret = 0;  // in payoff units, computed in doubles
@@ -56,6 +63,7 @@ class NplayerSolver {
  private:
   PureEquilibriumMarks pure_;
   nplayer::SimplicialSubdivision simpdiv_;
+  nplayer::SmallSupportSearch small_;
 };
 
 // What is exactly true of a profile found in doubles, for the exact game.

@@ -8,6 +8,8 @@
 #include "nashgrid/core/random.h"
 #include "nashgrid/equilibrium/bimatrix.h"
 #include "nashgrid/equilibrium/nfg_io.h"
+#include "nashgrid/equilibrium/nplayer_newton.h"
+#include "nashgrid/equilibrium/nplayer_small_support.h"
 #include "nashgrid/equilibrium/pure.h"
 #include "nashgrid/equilibrium/verify.h"
 #include "nashgrid/equilibrium/vertex_enumeration.h"
@@ -147,7 +149,8 @@ TEST(NplayerSolver, RandomGamesVerifyByExactRegret) {
       a = {2 + int(rng.uniform_int(4)), 2 + int(rng.uniform_int(4)), 2 + int(rng.uniform_int(3))};
     const auto g = random_game(rng, a, t % 2 == 1);
     NplayerOptions opt;
-    opt.mixed_only = t % 4 >= 2;  // half the games skip the pure pass
+    opt.mixed_only = t % 4 >= 2;      // half the games skip the pure pass
+    opt.small_supports = t % 8 >= 4;  // and half of each half tries the small supports first
     const auto r = solver.solve(g, opt);
     ASSERT_TRUE(r.found) << "game " << t << "\n" << to_nfg(g);
     if (!r.pure) ++mixed;
@@ -202,29 +205,126 @@ TEST(NplayerSolver, GameWhoseFirstRestartsStallIsSolved) {
   EXPECT_LE(exact_max_regret(g, r.strategies), 1e-9 * range_of(g));
 }
 
-// Disabled: the open failure of issue 11's 10^5-game count (docs/performance.md, "n-player
-// stage games"). Game 59538 of the 6x6x6 pool (seed 11, uniform payoffs), a mixed
-// equilibrium asked for: every restart sequence spends its pivots (2 M in all, ~10 s) at
-// regret ~3e-5 and the solver returns found = false. The game has pure equilibria (the pure
-// pass, as StageSolver runs it, returns one) and the support search finds mixed ones at once.
-TEST(NplayerSolver, DISABLED_MixedEquilibriumOfThe6x6x6FailureGame) {
+// Game 59538 of the 6x6x6 pool (seed 11, uniform payoffs), once the one failure of issue 11's
+// 10^5-game count: with a mixed equilibrium asked for, every restart sequence of simplicial
+// subdivision spent its pivots (2 M in all, ~3-10 s) at regret ~3e-5. The mixed path as
+// StageSolver runs it tries the small supports first and ends at once; without them first
+// (`solve --method simpdiv`), they are tried when the first run stalls.
+TEST(NplayerSolver, MixedEquilibriumOfThe6x6x6FailureGame) {
   const auto g = to_double(
       read_nfg(std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/nplayer_6x6x6_mixed_failure.nfg"));
   NplayerSolver solver;
-  NplayerOptions opt;
-  opt.mixed_only = true;
-  const auto r = solver.solve(g, opt);
-  ASSERT_TRUE(r.found) << r.max_regret;
-  EXPECT_TRUE(is_nash(g, r.strategies, 1e-9 * range_of(g))) << r.max_regret;
-  EXPECT_LE(exact_max_regret(g, r.strategies), 1e-9 * range_of(g));
-  for (const auto& s : r.strategies) {
-    double sum = 0;
-    for (double x : s) {
-      EXPECT_GE(x, 0);
-      sum += x;
+  for (bool small_first : {true, false}) {
+    NplayerOptions opt;
+    opt.mixed_only = true;
+    opt.small_supports = small_first;
+    const auto r = solver.solve(g, opt);
+    ASSERT_TRUE(r.found) << r.max_regret;
+    EXPECT_TRUE(r.small_support);
+    EXPECT_EQ(r.restarts > 0, !small_first);
+    EXPECT_LT(r.pivots, 100000);
+    EXPECT_TRUE(is_nash(g, r.strategies, 1e-9 * range_of(g))) << r.max_regret;
+    EXPECT_LE(exact_max_regret(g, r.strategies), 1e-9 * range_of(g));
+    for (const auto& x : r.strategies) {
+      double sum = 0;
+      for (double v : x) {
+        EXPECT_GE(v, 0);
+        sum += v;
+      }
+      EXPECT_NEAR(sum, 1, 1e-12);
     }
-    EXPECT_NEAR(sum, 1, 1e-12);
   }
+}
+
+// The small-support pass on its own (nplayer_small_support.h).
+TEST(SmallSupportSearch, MatchingCycleNeedsThreeMixers) {
+  // The game of MatchingCycleHasTheUniqueMixedEquilibrium: its one equilibrium has every player
+  // mixing, so only the three-mixer (quadratic) case can find it.
+  NormalFormGame<double> g({2, 2, 2});
+  for (std::size_t k = 0; k < 8; ++k) {
+    const auto a = g.profile(k);
+    g.payoff(k, 0) = a[0] == a[1];
+    g.payoff(k, 1) = a[1] == a[2];
+    g.payoff(k, 2) = a[2] != a[0];
+  }
+  nplayer::SmallSupportSearch search;
+  std::vector<double> s;
+  EXPECT_FALSE(search.find(g, 1e-9, 2, s));
+  ASSERT_TRUE(search.find(g, 1e-9, 3, s));
+  for (double x : s) EXPECT_NEAR(x, 0.5, 1e-15);
+}
+
+TEST(SmallSupportSearch, OneMixerTakesTheMiddleOfItsInterval) {
+  // Player 2 gets 0 everywhere; player 0 gets 1 when a0 = a1; player 1 gets 1 at a0 = a1 = 0.
+  // One mixer, in search order: player 0 never has a tie against pure (a1, a2); player 1 has
+  // none against a0 = 0, but against (a0, a2) = (1, 0) both its actions pay 0. Player 0 then
+  // keeps action 1 a best reply while x (player 1's probability of action 0) <= 1 - x, so
+  // x in [0, 1/2], and the search takes the middle, 1/4; player 2's action 0 pays 0 like all.
+  NormalFormGame<double> g({2, 2, 2});
+  for (std::size_t k = 0; k < 8; ++k) {
+    const auto a = g.profile(k);
+    g.payoff(k, 0) = (a[0] == a[1]) ? 1 : 0;
+    g.payoff(k, 1) = (a[0] == 0 && a[1] == 0) ? 1 : 0;
+  }
+  nplayer::SmallSupportSearch search;
+  std::vector<double> s;
+  ASSERT_TRUE(search.find(g, 1e-9, 1, s));
+  EXPECT_EQ(s, (std::vector<double>{0, 1, 0.25, 0.75, 1, 0}));
+}
+
+TEST(SmallSupportSearch, EveryProfileFoundVerifiesExactly) {
+  // Random 3- and 4-player games, half degenerate: every profile found has exact (rational)
+  // regret within the tolerance, and (uniform payoffs, 3 players, 4 actions) the pass finds one
+  // in most games.
+  Rng rng(31);
+  nplayer::SmallSupportSearch search;
+  std::vector<double> s;
+  int found = 0, uniform = 0, uniform_found = 0;
+  for (int t = 0; t < 400; ++t) {
+    const bool four = t % 4 == 3, binary = t % 2 == 1;
+    const auto g = random_game(rng, four ? std::vector<int>{3, 3, 3, 3} : std::vector<int>{4, 4, 4}, binary);
+    const double tol = 1e-9 * range_of(g);
+    if (!binary && !four) ++uniform;
+    if (!search.find(g, tol, 3, s)) continue;
+    ++found;
+    if (!binary && !four) ++uniform_found;
+    const auto off = nplayer::action_offsets(g.num_actions());
+    std::vector<std::vector<double>> prof(g.num_players());
+    for (int p = 0; p < g.num_players(); ++p) prof[p].assign(s.begin() + off[p], s.begin() + off[p + 1]);
+    EXPECT_LE(exact_max_regret(g, prof), tol) << "game " << t << "\n" << to_nfg(g);
+    for (const auto& x : prof) {
+      int played = 0;
+      for (double v : x) played += v > 0;
+      EXPECT_LE(played, 2);
+    }
+  }
+  EXPECT_GT(uniform_found, uniform * 9 / 10);
+  EXPECT_GT(found, 300);
+}
+
+TEST(SmallSupportSearch, TwoPlayersFindAnExtremeEquilibrium) {
+  // Two players: one or two mixers, each equation linear; a nondegenerate game's found profile
+  // is one of its extreme equilibria (exact enumeration).
+  Rng rng(32);
+  nplayer::SmallSupportSearch search;
+  std::vector<double> s;
+  int found = 0;
+  for (int t = 0; t < 200; ++t) {
+    const auto g = random_game(rng, {2 + int(rng.uniform_int(4)), 2 + int(rng.uniform_int(4))}, false);
+    if (!search.find(g, 1e-9 * range_of(g), 3, s)) continue;
+    ++found;
+    const int m = g.num_actions(0);
+    bool matched = false;
+    for (const auto& e : extreme_equilibria(to_bimatrix(to_rational(g)))) {
+      bool same = true;
+      for (int a = 0; a < m && same; ++a) same = std::abs(e.strategies[0][a].get_d() - s[a]) < 1e-9;
+      for (int b = 0; b < g.num_actions(1) && same; ++b)
+        same = std::abs(e.strategies[1][b].get_d() - s[m + b]) < 1e-9;
+      matched = matched || same;
+    }
+    EXPECT_TRUE(matched) << to_nfg(g);
+  }
+  EXPECT_GT(found, 20);
 }
 
 TEST(NplayerSolver, TrivialShapes) {

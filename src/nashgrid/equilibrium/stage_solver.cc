@@ -103,7 +103,8 @@ std::string write_unsolved(const NormalFormGame<double>& g) {
 }  // namespace
 
 // n != 2: the pure equilibria in profile order, picked by the rule; if none, the n-player
-// solver (simplicial subdivision, Newton on the support, regret check).
+// solver (small supports in closed form, else simplicial subdivision and Newton on the
+// support; regret check).
 void StageSolver::solve_nplayer(std::span<const int> num_actions, std::span<const double> payoffs,
                                 std::span<double> strategies, std::span<double> values, double tol) {
   Workspace& w = *ws_;
@@ -127,6 +128,7 @@ void StageSolver::solve_nplayer(std::span<const int> num_actions, std::span<cons
   } else {
     NplayerOptions opt;
     opt.mixed_only = true;
+    opt.small_supports = true;
     const NplayerResult r = w.nplayer.solve(g, opt);
     if (!r.found) {
       char what[160];

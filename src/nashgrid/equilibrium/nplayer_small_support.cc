@@ -93,7 +93,8 @@ bool SmallSupportSearch::check_players() {
         if (second) k += static_cast<std::size_t>(second_[r] - first_[r]) * stride_[r];
       }
       if (skip || prob == 0) continue;
-      for (int a = 0; a < m; ++a) value_[a] += prob * pay[(k + static_cast<std::size_t>(a) * stride_[q]) * n_ + q];
+      for (int a = 0; a < m; ++a)
+        value_[a] += prob * pay[(k + static_cast<std::size_t>(a) * stride_[q]) * n_ + q];
     }
     const double best = *std::max_element(value_.begin(), value_.end());
     const double mine =
@@ -191,7 +192,8 @@ bool SmallSupportSearch::find(const NormalFormGame<double>& game, double tol, in
   tol_ = tol;
   candidates_ = 0;
   stride_.assign(n_, 1);
-  for (int p = n_ - 1; p > 0; --p) stride_[p - 1] = stride_[p] * static_cast<std::size_t>(game.num_actions(p));
+  for (int p = n_ - 1; p > 0; --p)
+    stride_[p - 1] = stride_[p] * static_cast<std::size_t>(game.num_actions(p));
   first_.assign(n_, 0);
   second_.assign(n_, -1);
   x_.assign(n_, 1.0);
@@ -213,7 +215,8 @@ bool SmallSupportSearch::find(const NormalFormGame<double>& game, double tol, in
         ok = ok && !pairs[p].empty();
       }
       if (!ok) continue;
-      for (int p = 0; p < n_; ++p) radix[p] = mixing[p] ? static_cast<int>(pairs[p].size()) : game.num_actions(p);
+      for (int p = 0; p < n_; ++p)
+        radix[p] = mixing[p] ? static_cast<int>(pairs[p].size()) : game.num_actions(p);
       std::fill(digit.begin(), digit.end(), 0);
       do {
         ++candidates_;

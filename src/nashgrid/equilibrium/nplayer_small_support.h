@@ -42,10 +42,10 @@ class SmallSupportSearch {
   double tol_ = 0, range_ = 1;
   long candidates_ = 0;
   std::vector<std::size_t> stride_;
-  std::vector<int> mixer_;        // the mixing players, in order
+  std::vector<int> mixer_;           // the mixing players, in order
   std::vector<int> first_, second_;  // per player: its action (pure) or its two actions (mixer)
-  std::vector<double> x_;         // per player: probability of first_
-  std::vector<double> value_;     // scratch: one player's deviation values
+  std::vector<double> x_;            // per player: probability of first_
+  std::vector<double> value_;        // scratch: one player's deviation values
 };
 
 }  // namespace nashgrid::nplayer

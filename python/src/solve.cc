@@ -6,17 +6,10 @@
 #include "bindings.h"
 #include "nashgrid/analysis/stationary_policy.h"
 #include "nashgrid/core/error.h"
-#include "nashgrid/equilibrium/bimatrix.h"
-#include "nashgrid/equilibrium/lemke_howson.h"
-#include "nashgrid/equilibrium/linear_programs.h"
 #include "nashgrid/equilibrium/nfg_io.h"
-#include "nashgrid/equilibrium/nplayer_solver.h"
-#include "nashgrid/equilibrium/nplayer_support.h"
 #include "nashgrid/equilibrium/pure.h"
-#include "nashgrid/equilibrium/reverse_search.h"
-#include "nashgrid/equilibrium/support_enumeration.h"
+#include "nashgrid/equilibrium/solve_methods.h"
 #include "nashgrid/equilibrium/verify.h"
-#include "nashgrid/equilibrium/vertex_enumeration.h"
 
 namespace nashgrid::python {
 namespace {
@@ -45,139 +38,81 @@ py::list exact_or_rounded(const std::vector<Equilibrium<Rational>>& eqs, bool ex
   return exact ? profiles(eqs) : profiles(nearest_doubles(eqs));
 }
 
-Bimatrix<Rational> two_players(const NormalFormGame<Rational>& g, const std::string& method) {
-  if (g.num_players() != 2)
-    throw InputError(SourceLocation{"", 0, 0, "method"},
-                     "method '" + method + "' needs a two-player game; this one has " +
-                         std::to_string(g.num_players()) + " players (use simpdiv, pure or support)");
-  return to_bimatrix(g);
-}
-
-CeObjective objective_of(const std::string& s) {
-  if (s == "utilitarian") return CeObjective::kUtilitarian;
-  if (s == "egalitarian") return CeObjective::kEgalitarian;
-  if (s == "republican") return CeObjective::kRepublican;
-  if (s == "libertarian") return CeObjective::kLibertarian;
-  throw InputError({"", 0, 0, "objective"},
-                   "'" + s + "' is not one of utilitarian, egalitarian, republican, libertarian");
-}
-
 // What a method returns: {"kind": "nash" | "correlated", "exact": bool, "equilibria": [...],
 // "value": minimax value (minimax only)}; correlated ones as (distribution, payoffs).
 py::dict solve_game(const NormalFormGame<Rational>& g, const std::string& method, int label,
                     const std::string& objective, py::object exact_arg, std::size_t max_memory_mib) {
+  SolveOptions o;
   // The command's default: lh for two players, simpdiv for more.
-  const std::string m = !method.empty() ? method : g.num_players() == 2 ? "lh" : "simpdiv";
-  const bool lp = m == "minimax" || m == "ce" || m == "cce";
-  const bool n_support = m == "support" && g.num_players() != 2;
-  if (!(m == "lh" || m == "all" || m == "support" || m == "pure" || m == "simpdiv" || lp))
-    throw InputError({"", 0, 0, "method"},
-                     "'" + m + "' is not one of lh, all, support, pure, minimax, ce, cce, simpdiv");
+  o.method = method.empty() ? default_solve_method(g.num_players()) : solve_method_named(method);
+  const bool n_support = o.method == SolveMethod::kSupport && g.num_players() != 2;
   // exact=None: exact wherever the method is (simpdiv computes in floating point; exact=True
   // gives its certified rational profile).
-  const bool exact = exact_arg.is_none() ? !(lp || n_support || m == "simpdiv") : exact_arg.cast<bool>();
-  if (exact && lp)
-    throw InputError(SourceLocation{"", 0, 0, "exact"},
-                     "method '" + m + "' is solved in floating point only (an LP solver)");
-  if (exact && n_support)
-    throw InputError(SourceLocation{"", 0, 0, "exact"},
-                     "support search for more than two players runs in floating point only");
-  const CeObjective obj = objective_of(objective);
-  const NormalFormGame<double> gd = to_double(g, "");
+  o.exact = exact_arg.is_none() ? !(solve_method_info(o.method).floating_only || n_support ||
+                                    o.method == SolveMethod::kSimplicial)
+                                : exact_arg.cast<bool>();
+  o.label = label;
+  o.objective = ce_objective_named(objective);
+  o.control.max_memory = max_memory_mib << 20;
+  // Ctrl-C stops a long enumeration (KeyboardInterrupt).
+  o.control.keep_going = [](std::uint64_t) {
+    py::gil_scoped_acquire acquire;
+    return PyErr_CheckSignals() == 0;
+  };
+  SolveResult r;
+  {
+    py::gil_scoped_release release;
+    r = nashgrid::solve_game(g, o);
+  }
+  if (r.stopped == EnumerationStopped::kKeepGoing) throw py::error_already_set();
   py::dict out;
   out["kind"] = "nash";
-  out["exact"] = exact;
+  out["exact"] = o.exact;
   out["shape"] = g.num_actions();
-  if (m == "lh" || m == "all") {
-    const auto b = two_players(g, m);
-    if (m == "lh" && (label < 0 || label >= b.rows + b.cols))
-      throw InputError(
-          SourceLocation{"", 0, 0, "label"},
-          "label " + std::to_string(label) + " is outside 0.." + std::to_string(b.rows + b.cols - 1));
-    std::vector<Equilibrium<Rational>> eqs;
-    {
-      py::gil_scoped_release release;
-      EnumerationControl control;
-      control.max_memory = max_memory_mib << 20;
-      // Ctrl-C stops a long enumeration (KeyboardInterrupt).
-      control.keep_going = [](std::uint64_t) {
-        py::gil_scoped_acquire acquire;
-        return PyErr_CheckSignals() == 0;
-      };
-      try {
-        eqs = m == "lh" ? std::vector{lemke_howson(b, label)} : extreme_equilibria(b, control);
-      } catch (const EnumerationStopped&) {
-        py::gil_scoped_acquire acquire;
-        throw py::error_already_set();
-      }
+  switch (o.method) {
+    case SolveMethod::kLemkeHowson:
+    case SolveMethod::kAllExtreme:
+      out["equilibria"] = exact_or_rounded(r.exact, o.exact);
+      break;
+    case SolveMethod::kSupport:
+      out["equilibria"] = n_support ? profiles(r.floating) : exact_or_rounded(r.exact, o.exact);
+      break;
+    case SolveMethod::kSimplicial: {
+      out["equilibria"] = o.exact ? profiles(r.exact) : profiles(r.floating);
+      const NplayerCertificate& c = *r.certificate;
+      py::dict cert;
+      cert["kind"] = c.exact ? "exact" : "epsilon";
+      py::list prof;
+      for (const auto& sp : c.profile) prof.append(fractions(sp));
+      cert["profile"] = prof;
+      cert["regret_bound"] = fractions(c.regret_bound);
+      out["certificate"] = cert;
+      out["restarts"] = r.restarts;
+      out["pivots"] = r.pivots;
+      break;
     }
-    out["equilibria"] = exact_or_rounded(eqs, exact);
-  } else if (m == "support") {
-    if (g.num_players() == 2) {
-      const auto b = to_bimatrix(g);
+    case SolveMethod::kPure: {
       std::vector<Equilibrium<Rational>> eqs;
-      {
-        py::gil_scoped_release release;
-        eqs = support_enumeration(b);
-      }
-      out["equilibria"] = exact_or_rounded(eqs, exact);
-    } else {
-      SupportSearchOptions opt;
-      opt.max_equilibria = 0;
-      std::vector<Equilibrium<double>> eqs;
-      {
-        py::gil_scoped_release release;
-        eqs = support_search_equilibria(gd, opt);
-      }
-      out["equilibria"] = profiles(eqs);
+      for (std::size_t k : r.pure_profiles) eqs.push_back(pure_profile_as_equilibrium(g, k));
+      out["equilibria"] = exact_or_rounded(eqs, o.exact);
+      break;
     }
-  } else if (m == "simpdiv") {
-    NplayerResult r;
-    {
-      py::gil_scoped_release release;
-      NplayerSolver solver;
-      NplayerOptions opt;
-      opt.mixed_only = true;
-      r = solver.solve(gd, opt);
+    case SolveMethod::kMinimax:
+      out["equilibria"] = profiles(r.floating);
+      out["value"] = number(*r.value);
+      break;
+    case SolveMethod::kCorrelated:
+    case SolveMethod::kCoarseCorrelated: {
+      py::list dist;
+      for (double v : r.distribution) dist.append(number(v));
+      py::list pay;
+      for (double v : r.distribution_payoffs) pay.append(number(v));
+      out["kind"] = "correlated";
+      py::list eqs;
+      eqs.append(py::make_tuple(dist, pay));
+      out["equilibria"] = eqs;
+      break;
     }
-    if (!r.found)
-      throw SolverError(
-          "simplicial subdivision found no profile within the regret tolerance (smallest regret " +
-          py::str(py::float_(r.max_regret)).cast<std::string>() + " after " + std::to_string(r.restarts) +
-          " restarts)");
-    const NplayerCertificate c = certify(g, r.strategies);
-    if (exact)
-      out["equilibria"] =
-          profiles(std::vector{Equilibrium<Rational>{c.profile, expected_payoffs(g, c.profile)}});
-    else
-      out["equilibria"] = profiles(std::vector{Equilibrium<double>{r.strategies, r.payoffs}});
-    py::dict cert;
-    cert["kind"] = c.exact ? "exact" : "epsilon";
-    py::list prof;
-    for (const auto& sp : c.profile) prof.append(fractions(sp));
-    cert["profile"] = prof;
-    cert["regret_bound"] = fractions(c.regret_bound);
-    out["certificate"] = cert;
-    out["restarts"] = r.restarts;
-    out["pivots"] = r.pivots;
-  } else if (m == "pure") {
-    out["equilibria"] = exact_or_rounded(pure_equilibria(g), exact);
-  } else if (m == "minimax") {
-    two_players(g, m);
-    const auto z = solve_zero_sum(gd);
-    Equilibrium<double> e{{z.row, z.col}, expected_payoffs(gd, StrategyProfile<double>{z.row, z.col})};
-    out["equilibria"] = profiles(std::vector{e});
-    out["value"] = number(z.value);
-  } else {  // ce, cce
-    const auto d = m == "ce" ? correlated_equilibrium(gd, obj, 0) : coarse_correlated_equilibrium(gd, obj, 0);
-    py::list dist;
-    for (double v : d) dist.append(number(v));
-    py::list pay;
-    for (double v : expected_payoffs(gd, d)) pay.append(number(v));
-    out["kind"] = "correlated";
-    py::list eqs;
-    eqs.append(py::make_tuple(dist, pay));
-    out["equilibria"] = eqs;
   }
   return out;
 }

@@ -17,6 +17,7 @@
 #include "nashgrid/equilibrium/nplayer_support.h"
 #include "nashgrid/equilibrium/pure.h"
 #include "nashgrid/equilibrium/selection.h"
+#include "nashgrid/equilibrium/solve_methods.h"
 #include "nashgrid/equilibrium/support_enumeration.h"
 #include "nashgrid/equilibrium/verify.h"
 #include "nashgrid/equilibrium/vertex_enumeration.h"

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -17,16 +16,9 @@
 #include "nashgrid/cli/command.h"
 #include "nashgrid/core/error.h"
 #include "nashgrid/core/text.h"
-#include "nashgrid/equilibrium/bimatrix.h"
-#include "nashgrid/equilibrium/lemke_howson.h"
-#include "nashgrid/equilibrium/linear_programs.h"
 #include "nashgrid/equilibrium/nfg_io.h"
-#include "nashgrid/equilibrium/nplayer_pure.h"
-#include "nashgrid/equilibrium/nplayer_solver.h"
-#include "nashgrid/equilibrium/nplayer_support.h"
-#include "nashgrid/equilibrium/support_enumeration.h"
-#include "nashgrid/equilibrium/verify.h"
-#include "nashgrid/equilibrium/vertex_enumeration.h"
+#include "nashgrid/equilibrium/solve_methods.h"
+#include "nashgrid/report/solve_output.h"
 
 namespace nashgrid::cli {
 namespace {
@@ -47,127 +39,11 @@ struct SolveArgs {
 // One solved game, already formatted.
 struct Outcome {
   std::string file, error, text;
-  SourceLocation where;    // of the error, when known
-  std::string incomplete;  // why the list is incomplete (a bound of --method all was hit)
+  SourceLocation where;            // of the error, when known
+  std::string incomplete;          // why the list is incomplete (a bound of --method all was hit)
+  std::vector<std::string> notes;  // for stderr
   nlohmann::json json;
 };
-
-std::string num(double v) { return fmt::format("{}", v == 0 ? 0.0 : v); }
-std::string num(const Rational& v) { return to_string(v); }
-nlohmann::json jnum(double v) { return v == 0 ? 0.0 : v; }
-nlohmann::json jnum(const Rational& v) { return to_string(v); }
-
-// Without --exact, games read from a file (exact numbers) are still solved exactly by the
-// two-player methods, and the results rounded once to the nearest double: correct to the
-// last digit, unlike a floating-point solve (nearest_doubles).
-
-template <class T>
-void add_profiles(const std::vector<Equilibrium<T>>& eqs, const char* tag, Outcome& out) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const auto& e : eqs) {
-    std::string line = tag;
-    nlohmann::json strategies = nlohmann::json::array();
-    for (const auto& s : e.strategies) {
-      nlohmann::json js = nlohmann::json::array();
-      for (const auto& v : s) {
-        line += "," + num(v);
-        js.push_back(jnum(v));
-      }
-      strategies.push_back(js);
-    }
-    nlohmann::json payoffs = nlohmann::json::array();
-    for (const auto& v : e.payoffs) payoffs.push_back(jnum(v));
-    out.text += line + "\n";
-    list.push_back({{"strategies", strategies}, {"payoffs", payoffs}});
-  }
-  out.json["equilibria"] = list;
-}
-
-// The pure equilibria, written straight from their profiles: the lines and JSON of
-// add_profiles(pure_equilibria(g)) without a dense strategy vector per equilibrium (on a
-// 100000 x 2 game each is 100,002 numbers: 1.3 GB and 9 s for 92 equilibria). Found by one
-// pass per player (linear in the profiles).
-void add_pure_profiles(const NormalFormGame<Rational>& g, bool exact, bool json, Outcome& out) {
-  PureEquilibriumMarks marks;
-  nlohmann::json list = nlohmann::json::array();
-  for (const std::size_t k : marks.find(g)) {
-    const auto a = g.profile(k);
-    std::string line = "NE";
-    nlohmann::json strategies = nlohmann::json::array(), payoffs = nlohmann::json::array();
-    for (int p = 0; p < g.num_players(); ++p) {
-      line.reserve(line.size() + 2 * static_cast<std::size_t>(g.num_actions(p)));
-      nlohmann::json js = nlohmann::json::array();
-      for (int b = 0; b < g.num_actions(p); ++b) {
-        line += b == a[p] ? ",1" : ",0";
-        if (json)
-          js.push_back(exact ? nlohmann::json(b == a[p] ? "1" : "0") : nlohmann::json(b == a[p] ? 1.0 : 0.0));
-      }
-      if (json) {
-        strategies.push_back(std::move(js));
-        payoffs.push_back(exact ? jnum(g.payoff(k, p)) : jnum(nearest_double(g.payoff(k, p))));
-      }
-    }
-    out.text += line + "\n";
-    if (json) list.push_back({{"strategies", std::move(strategies)}, {"payoffs", std::move(payoffs)}});
-  }
-  out.json["equilibria"] = std::move(list);
-}
-
-Bimatrix<Rational> two_players(const NormalFormGame<Rational>& g, const std::string& file,
-                               const std::string& method) {
-  if (g.num_players() != 2)
-    throw InputError(SourceLocation{file, 0, 0, "--method"},
-                     "method '" + method + "' needs a two-player game; this one has " +
-                         std::to_string(g.num_players()) + " players (use simpdiv, pure or support)");
-  return to_bimatrix(g);
-}
-
-// An upper bound on q as a double (q's nearest double, or the next one up).
-double double_above(const Rational& q) {
-  double d = nearest_double(q);
-  if (rational_from_double(d) < q) d = std::nextafter(d, INFINITY);
-  return d;
-}
-
-// Appends what is exactly true of a profile found in doubles: an exact rational equilibrium,
-// or exact bounds on every player's regret (an epsilon-equilibrium); JSON "certificate".
-void add_certificate(const NormalFormGame<Rational>& g, const StrategyProfile<double>& s, bool exact_output,
-                     Outcome& out) {
-  const NplayerCertificate c = certify(g, s);
-  nlohmann::json j;
-  nlohmann::json profile = nlohmann::json::array(), bound = nlohmann::json::array();
-  for (const auto& sp : c.profile) {
-    nlohmann::json js = nlohmann::json::array();
-    for (const auto& v : sp) js.push_back(to_string(v));
-    profile.push_back(js);
-  }
-  if (c.exact) {
-    std::string line = "# certificate: exact equilibrium NE";
-    for (const auto& sp : c.profile)
-      for (const auto& v : sp) line += "," + to_string(v);
-    out.text += line + " (zero regret in exact arithmetic)\n";
-    j = {{"kind", "exact"}, {"profile", profile}};
-  } else {
-    std::string line = "# certificate: epsilon-equilibrium, regret of each player at most";
-    nlohmann::json bd = nlohmann::json::array();
-    for (std::size_t p = 0; p < c.regret_bound.size(); ++p) {
-      line += (p ? ", " : " ") + fmt::format("{:.3g}", double_above(c.regret_bound[p]));
-      bound.push_back(to_string(c.regret_bound[p]));
-      bd.push_back(double_above(c.regret_bound[p]));
-    }
-    out.text += line + " (exact, for the printed " + (exact_output ? "rationals" : "doubles as rationals") +
-                " scaled to sum to 1)\n";
-    j = {{"kind", "epsilon"}, {"profile", profile}, {"regret_bound", bound}, {"regret_bound_double", bd}};
-  }
-  out.json["certificate"] = j;
-}
-
-CeObjective objective_of(const std::string& s) {
-  if (s == "utilitarian") return CeObjective::kUtilitarian;
-  if (s == "egalitarian") return CeObjective::kEgalitarian;
-  if (s == "republican") return CeObjective::kRepublican;
-  return CeObjective::kLibertarian;
-}
 
 // When --time-limit ends an enumeration started now (the epoch: no limit).
 std::chrono::steady_clock::time_point deadline_of(const SolveArgs& a) {
@@ -176,135 +52,33 @@ std::chrono::steady_clock::time_point deadline_of(const SolveArgs& a) {
                                                 std::chrono::duration<double>(a.time_limit));
 }
 
-// With a bound given, JSON says whether the list is complete; a list cut short by one says so
-// in every format (and the exit code is 4). `steps` counts what the enumeration went through.
-void mark_bounded(const SolveArgs& a, bool bounded, const std::string& stopped_by, std::uint64_t steps,
-                  const char* what, std::size_t found, Outcome& out) {
-  if (bounded) out.json["complete"] = stopped_by.empty();
-  if (stopped_by.empty()) return;
-  const std::string bound = stopped_by == "--time-limit" ? fmt::format("--time-limit {}", a.time_limit)
-                                                         : fmt::format("--max-vertices {}", a.max_vertices);
-  out.incomplete =
-      fmt::format("incomplete: stopped by {} after {} {}; the {} equilibria found are only part of the list",
-                  bound, steps, what, found);
-  out.text += "# " + out.incomplete + "\n";
-  out.json["stopped_by"] = stopped_by;
-  out.json[std::string(what) == "bases" ? "bases_visited" : "support_pairs_checked"] = steps;
-}
-
 Outcome solve_one(const std::string& file, const SolveArgs& a) {
   Outcome out;
   out.file = file;
-  out.json["file"] = file;
   try {
     const NormalFormGame<Rational> g = read_nfg(file);
-    const NormalFormGame<double> gd = to_double(g, file);  // refuses payoffs beyond double range
-    const std::string m = !a.method.empty() ? a.method : g.num_players() == 2 ? "lh" : "simpdiv";
-    const bool lp = m == "minimax" || m == "ce" || m == "cce";
-    if (a.exact && lp)
-      throw InputError(SourceLocation{"", 0, 0, "--exact"},
-                       "method '" + m + "' is solved in floating point only (an LP solver)");
-    if (m == "lh" || m == "all") {
-      const auto b = two_players(g, file, m);
-      if (m == "lh" && (a.label < 0 || a.label >= b.rows + b.cols))
-        throw InputError(
-            SourceLocation{file, 0, 0, "--label"},
-            "label " + std::to_string(a.label) + " is outside 0.." + std::to_string(b.rows + b.cols - 1));
-      EnumerationControl control;
-      control.max_memory = a.max_memory_mib << 20;
-      control.max_vertices = a.max_vertices;
-      control.deadline = deadline_of(a);
-      std::vector<Equilibrium<Rational>> eqs;
-      std::uint64_t bases = 0;
-      std::string stopped_by;
-      if (m == "lh") {
-        eqs = {lemke_howson(b, a.label)};
-      } else {
-        try {
-          eqs = extreme_equilibria(b, control);
-        } catch (EnumerationStopped& stop) {
-          eqs = std::move(stop.found);
-          bases = stop.bases;
-          stopped_by = stop.reason == EnumerationStopped::kTimeLimit ? "--time-limit" : "--max-vertices";
-        }
-      }
-      if (a.exact)
-        add_profiles(eqs, "NE", out);
-      else
-        add_profiles(nearest_doubles(eqs), "NE", out);
-      if (m == "all")
-        mark_bounded(a, a.time_limit > 0 || a.max_vertices > 0, stopped_by, bases, "bases", eqs.size(), out);
-    } else if (m == "support") {
-      if (g.num_players() == 2) {
-        const auto b = to_bimatrix(g);
-        std::vector<Equilibrium<Rational>> eqs;
-        std::uint64_t pairs = 0;
-        std::string stopped_by;
-        try {
-          eqs = support_enumeration(b, deadline_of(a));
-        } catch (EnumerationStopped& stop) {
-          eqs = std::move(stop.found);
-          pairs = stop.bases;
-          stopped_by = "--time-limit";
-        }
-        if (a.exact)
-          add_profiles(eqs, "NE", out);
-        else
-          add_profiles(nearest_doubles(eqs), "NE", out);
-        mark_bounded(a, a.time_limit > 0, stopped_by, pairs, "pairs of supports", eqs.size(), out);
-      } else {
-        if (a.exact)
-          throw InputError(SourceLocation{file, 0, 0, "--exact"},
-                           "support search for more than two players runs in floating point only");
-        SupportSearchOptions opt;
-        opt.max_equilibria = 0;
-        add_profiles(support_search_equilibria(gd, opt), "NE", out);
-        // The search solves each support's polynomial system numerically from a few starts:
-        // it can miss equilibria (Gambit's 2x2x2.nfg has 9; it finds 8).
-        std::cerr << "nashgrid: note: " << file
-                  << ": the support search for more than two players may miss equilibria; the list may be "
-                     "incomplete\n";
-      }
-    } else if (m == "simpdiv") {
-      NplayerSolver solver;
-      NplayerOptions opt;
-      opt.mixed_only = true;
-      const NplayerResult r = solver.solve(gd, opt);
-      if (!r.found)
-        throw SolverError(
-            fmt::format("simplicial subdivision found no profile within the regret tolerance "
-                        "(smallest regret {:.3g} after {} restarts)",
-                        r.max_regret, r.restarts));
-      const NplayerCertificate c = certify(g, r.strategies);
-      if (a.exact)
-        add_profiles(std::vector{Equilibrium<Rational>{c.profile, expected_payoffs(g, c.profile)}}, "NE",
-                     out);
-      else
-        add_profiles(std::vector{Equilibrium<double>{r.strategies, r.payoffs}}, "NE", out);
-      add_certificate(g, r.strategies, a.exact, out);
-      out.json["restarts"] = r.restarts;
-      out.json["pivots"] = r.pivots;
-    } else if (m == "pure") {
-      add_pure_profiles(g, a.exact, a.format == "json", out);
-    } else if (m == "minimax") {
-      two_players(g, file, m);
-      const auto z = solve_zero_sum(gd);
-      Equilibrium<double> e{{z.row, z.col}, expected_payoffs(gd, StrategyProfile<double>{z.row, z.col})};
-      add_profiles(std::vector{e}, "NE", out);
-      out.json["value"] = z.value;
-    } else {  // ce, cce
-      const auto d = m == "ce" ? correlated_equilibrium(gd, objective_of(a.objective), 0)
-                               : coarse_correlated_equilibrium(gd, objective_of(a.objective), 0);
-      std::string line = m == "ce" ? "CE" : "CCE";
-      nlohmann::json jd = nlohmann::json::array(), ju = nlohmann::json::array();
-      for (double v : d) {
-        line += "," + num(v);
-        jd.push_back(jnum(v));
-      }
-      for (double v : expected_payoffs(gd, d)) ju.push_back(jnum(v));
-      out.text += line + "\n";
-      out.json["distributions"] = nlohmann::json::array({{{"distribution", jd}, {"payoffs", ju}}});
+    SolveOptions o;
+    o.method = a.method.empty() ? default_solve_method(g.num_players()) : solve_method_named(a.method);
+    o.exact = a.exact;
+    o.label = a.label;
+    o.objective = ce_objective_named(a.objective);
+    o.control.max_memory = a.max_memory_mib << 20;
+    o.control.max_vertices = a.max_vertices;
+    o.control.deadline = deadline_of(a);
+    SolveResult result;
+    try {
+      result = solve_game(g, o, file);
+    } catch (const InputError& e) {
+      if (!e.where().file.empty()) throw;
+      // The library names its parameter; say it as the option typed here, with the game's file.
+      throw InputError(SourceLocation{file, 0, 0, "--" + e.where().field}, e.what_only());
     }
+    SolveRendering r =
+        render_solution(g, o.method, result, {a.exact, a.format == "json", a.time_limit, a.max_vertices});
+    out.text = std::move(r.text);
+    out.json = std::move(r.json);
+    out.incomplete = std::move(r.incomplete);
+    out.notes = std::move(r.notes);
   } catch (const InputError& e) {
     out.error = e.what();
     out.where = e.where();
@@ -314,6 +88,7 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
   } catch (const Error& e) {
     out.error = file + ": " + e.what();
   }
+  out.json["file"] = file;
   return out;
 }
 
@@ -356,6 +131,9 @@ void run(const SolveArgs& a) {
   std::string text;
   nlohmann::json all = nlohmann::json::array();
   int failed = 0;
+  for (const auto& r : results)
+    for (const auto& note : r.notes)
+      std::cerr << "nashgrid: note: " << escape_control(r.file) << ": " << note << "\n";
   for (const auto& r : results) {
     if (!r.error.empty()) {
       ++failed;
@@ -401,7 +179,7 @@ const bool registered = register_command(60, "solve", [](CLI::App& app) {
                   "Newton on its support, verified by regret, with a certificate: exact, or an exact bound "
                   "on every player's regret), pure (every pure equilibrium, exact), support (support search "
                   "in floating point, every equilibrium it finds: the list may be incomplete), ce, cce")
-      ->check(CLI::IsMember({"lh", "all", "support", "pure", "minimax", "ce", "cce", "simpdiv"}));
+      ->check(CLI::IsMember(solve_method_names()));
   cmd->add_option("--label", a->label,
                   "Lemke-Howson's dropped label: 0..m-1 row actions, m..m+n-1 column actions");
   cmd->add_option("--objective", a->objective, "objective of ce / cce (player 1 for libertarian)")

@@ -14,6 +14,10 @@ namespace nashgrid {
 template <class T>
 std::vector<Equilibrium<T>> pure_equilibria(const NormalFormGame<T>& game);
 
+// The pure profile of that index as degenerate mixed strategies, with its payoffs.
+template <class T>
+Equilibrium<T> pure_profile_as_equilibrium(const NormalFormGame<T>& game, std::size_t profile);
+
 // The profile indices of the same, without building strategies, by the direct check of every
 // deviation from every profile: the definition, for tests. Its work is the number of profiles
 // times the sum of the action counts (quadratic on m x 2 games); pure_equilibria and

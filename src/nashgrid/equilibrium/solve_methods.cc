@@ -68,7 +68,8 @@ void check_options(const NormalFormGame<Rational>& g, const SolveOptions& o) {
   const SolveMethodInfo& m = solve_method_info(o.method);
   const std::string name = m.name;
   if (o.exact && m.floating_only)
-    throw InputError({"", 0, 0, "exact"}, "method '" + name + "' is solved in floating point only (an LP solver)");
+    throw InputError({"", 0, 0, "exact"},
+                     "method '" + name + "' is solved in floating point only (an LP solver)");
   if (m.two_players_only && g.num_players() != 2)
     throw InputError({"", 0, 0, "method"}, "method '" + name + "' needs a two-player game; this one has " +
                                                std::to_string(g.num_players()) +
@@ -79,10 +80,13 @@ void check_options(const NormalFormGame<Rational>& g, const SolveOptions& o) {
     throw InputError({"", 0, 0, "label"},
                      "label " + std::to_string(o.label) + " is outside 0.." + std::to_string(actions - 1));
   if (o.exact && o.method == SolveMethod::kSupport && g.num_players() != 2)
-    throw InputError({"", 0, 0, "exact"}, "support search for more than two players runs in floating point only");
+    throw InputError({"", 0, 0, "exact"},
+                     "support search for more than two players runs in floating point only");
 }
 
-bool has_deadline(const EnumerationControl& c) { return c.deadline != std::chrono::steady_clock::time_point{}; }
+bool has_deadline(const EnumerationControl& c) {
+  return c.deadline != std::chrono::steady_clock::time_point{};
+}
 
 // Runs an exact enumeration; a bound that stops it leaves the partial list and the reason.
 template <class Enumerate>
@@ -160,8 +164,9 @@ SolveResult solve_game(const NormalFormGame<Rational>& g, const SolveOptions& o,
     }
     case SolveMethod::kCorrelated:
     case SolveMethod::kCoarseCorrelated:
-      r.distribution = o.method == SolveMethod::kCorrelated ? correlated_equilibrium(gd, o.objective, 0)
-                                                            : coarse_correlated_equilibrium(gd, o.objective, 0);
+      r.distribution = o.method == SolveMethod::kCorrelated
+                           ? correlated_equilibrium(gd, o.objective, 0)
+                           : coarse_correlated_equilibrium(gd, o.objective, 0);
       r.distribution_payoffs = expected_payoffs(gd, r.distribution);
       break;
   }

@@ -70,13 +70,13 @@ struct SolveResult {
   std::vector<std::size_t> pure_profiles;
   // ce, cce: the distribution over profiles (last player's action fastest) and its payoffs.
   std::vector<double> distribution, distribution_payoffs;
-  std::optional<double> value;                     // minimax: the game's value
-  std::optional<NplayerCertificate> certificate;   // simpdiv: what is exactly true
-  int restarts = 0;                                // simpdiv
-  long pivots = 0;                                 // simpdiv
-  bool bounded = false;                            // a bound of `control` applied to the method
+  std::optional<double> value;                        // minimax: the game's value
+  std::optional<NplayerCertificate> certificate;      // simpdiv: what is exactly true
+  int restarts = 0;                                   // simpdiv
+  long pivots = 0;                                    // simpdiv
+  bool bounded = false;                               // a bound of `control` applied to the method
   std::optional<EnumerationStopped::Reason> stopped;  // the bound that ended the list early
-  std::uint64_t steps = 0;  // bases (all) or pairs of supports (support) visited when stopped
+  std::uint64_t steps = 0;         // bases (all) or pairs of supports (support) visited when stopped
   bool may_be_incomplete = false;  // support search for more than two players
 };
 

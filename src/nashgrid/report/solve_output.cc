@@ -63,7 +63,8 @@ void add_pure_profiles(const NormalFormGame<Rational>& g, const std::vector<std:
       for (int b = 0; b < g.num_actions(p); ++b) {
         line += b == a[p] ? ",1" : ",0";
         if (how.json)
-          js.push_back(how.exact ? nlohmann::json(b == a[p] ? "1" : "0") : nlohmann::json(b == a[p] ? 1.0 : 0.0));
+          js.push_back(how.exact ? nlohmann::json(b == a[p] ? "1" : "0")
+                                 : nlohmann::json(b == a[p] ? 1.0 : 0.0));
       }
       if (how.json) {
         strategies.push_back(std::move(js));
@@ -116,7 +117,8 @@ void add_certificate(const NplayerCertificate& c, bool exact_output, SolveRender
 
 // With a bound given, JSON says whether the list is complete; a list cut short by one says so
 // in every format. `what` names what the enumeration counts.
-void mark_bounded(const SolveResult& r, const SolveRenderOptions& how, const char* what, SolveRendering& out) {
+void mark_bounded(const SolveResult& r, const SolveRenderOptions& how, const char* what,
+                  SolveRendering& out) {
   if (r.bounded) out.json["complete"] = !r.stopped.has_value();
   if (!r.stopped) return;
   const bool by_time = *r.stopped == EnumerationStopped::kTimeLimit;
@@ -186,7 +188,8 @@ SolveRendering render_solution(const NormalFormGame<Rational>& g, SolveMethod me
       break;
   }
   if (r.may_be_incomplete)
-    out.notes.push_back("the support search for more than two players may miss equilibria; the list may be incomplete");
+    out.notes.push_back(
+        "the support search for more than two players may miss equilibria; the list may be incomplete");
   return out;
 }
 

@@ -18,9 +18,9 @@
 namespace nashgrid {
 
 struct SolveRenderOptions {
-  bool exact = false;  // rationals as n/d; otherwise exact results rounded once to the nearest double
-  bool json = false;   // build the JSON object (the text is always built)
-  double time_limit = 0;           // the bounds as given, for the incompleteness message
+  bool exact = false;     // rationals as n/d; otherwise exact results rounded once to the nearest double
+  bool json = false;      // build the JSON object (the text is always built)
+  double time_limit = 0;  // the bounds as given, for the incompleteness message
   std::uint64_t max_vertices = 0;
 };
 
@@ -31,7 +31,7 @@ struct SolveRendering {
   std::vector<std::string> notes;  // for stderr: what the user should know of the result
 };
 
-SolveRendering render_solution(const NormalFormGame<Rational>& game, SolveMethod method, const SolveResult& result,
-                               const SolveRenderOptions& how);
+SolveRendering render_solution(const NormalFormGame<Rational>& game, SolveMethod method,
+                               const SolveResult& result, const SolveRenderOptions& how);
 
 }  // namespace nashgrid

@@ -106,6 +106,18 @@ class Loader {
 
   void read_parameters(const YAML::Node& n);
   void read_topology(const YAML::Node& n);
+  // The cells of a drawn map so far: labels are unique, each '#' an obstacle of its own.
+  struct DrawnCells {
+    std::vector<Cell> cells;
+    std::set<std::string> labels;
+    int obstacles = 0;
+  };
+  void add_cell(DrawnCells& drawn, const std::string& tok, std::array<int, 3> coord, const YAML::Node& where,
+                const std::string& field) const;
+  Topology imported_topology(const YAML::Node& n, const std::string& key);
+  Topology drawn_topology(const YAML::Node& n, const std::string& type) const;
+  Topology voxel_topology(const YAML::Node& n) const;
+  Topology graph_topology(const YAML::Node& n) const;
   ImportedGrid import_grid(const YAML::Node& n, const std::string& key) const;
   std::string foreign_text(const YAML::Node& n, const std::string& field, TextOrigin& origin) const;
   void read_scen_robots(const YAML::Node& n);
@@ -253,26 +265,6 @@ void Loader::read_topology(const YAML::Node& n) {
   only_for("moves", {"graph"});
   only_for("cells", {"graph"});
 
-  std::set<std::string> labels;
-  int obstacle_count = 0;
-  // Token -> cell; '.' is no cell, '#' an unlabelled obstacle.
-  auto add = [&](std::vector<Cell>& cells, const std::string& tok, std::array<int, 3> coord,
-                 const YAML::Node& where, const std::string& field) {
-    if (tok == ".") return;
-    Cell c;
-    c.coord = coord;
-    if (tok == "#") {
-      c.label = "#" + std::to_string(++obstacle_count);
-      c.blocked = true;
-    } else {
-      if (tok[0] == '#') fail(where, field, "a label may not start with '#' (a lone '#' is an obstacle)");
-      c.label = tok;
-    }
-    if (!labels.insert(c.label).second) fail(where, field, "the label '" + tok + "' is used twice");
-    cells.push_back(c);
-  };
-
-  std::vector<Cell> cells;
   std::string imported;  // the key of a map in another tool's format
   for (const char* key : {"map", "movingai", "openspiel", "pogema"}) {
     if (!n[key]) continue;
@@ -281,126 +273,166 @@ void Loader::read_topology(const YAML::Node& n) {
            "give one of map, movingai, openspiel and pogema, not both '" + imported + "' and '" + key + "'");
     imported = key;
   }
-  if (type == "square" && !imported.empty() && imported != "map") {
-    ImportedGrid g = import_grid(n[imported], imported);
-    grid_width_ = g.width;
-    grid_height_ = g.height;
-    placed_robots_ = g.robots;
-    int free = 0;
-    for (const auto& c : g.cells) free += c.blocked ? 0 : 1;
-    if (free == 0) fail(n[imported], "topology." + imported, "the map has no free cell");
-    if (static_cast<int>(g.cells.size()) > kMaxCells)
-      fail(n[imported], "topology." + imported,
-           "the map has " + std::to_string(g.cells.size()) + " cells, more than the " +
-               std::to_string(kMaxCells) + " a scenario may have");
-    bool diagonals = n["diagonals"] ? boolean(n["diagonals"], "topology.diagonals") : false;
-    sc_.topology = Topology::square(std::move(g.cells), diagonals);
-    // Benchmark maps have free cells walled in on every side: no move leads in or out, so no
-    // robot can ever be there; they become obstacles rather than states without an action.
-    for (int c = 0; c < sc_.topology.num_cells(); ++c) {
-      bool isolated = !sc_.topology.cell(c).blocked;
-      for (int m = 0; m < sc_.topology.num_moves() && isolated; ++m)
-        isolated = sc_.topology.neighbour(c, m) == Topology::kNone;
-      if (isolated) sc_.topology.set_blocked(c, true);
-    }
-  } else if (type == "square" || type == "hex") {
-    if (!n["map"]) fail(n, "topology.map", "missing key 'map' (the map drawn as rows of cell labels)");
-    auto rows = read_grid(n["map"], "topology.map");
-    int parity = -1;  // hex: the parity of row + column that every hexagon of this map shares
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      for (std::size_t col = 0; col < rows[r].size(); ++col) {
-        const std::string& tok = rows[r][col];
-        int shift = 0;
-        if (type == "hex" && tok != ".") {
-          int p = static_cast<int>((r + col) % 2);
-          if (parity < 0) parity = p;
-          if (p != parity)
-            fail(
-                n["map"], "topology.map",
-                "hex map: cell '" + tok + "' (row " + std::to_string(r + 1) + ", column " +
-                    std::to_string(col + 1) +
-                    ") is not on a hexagon position; hexagons alternate with '.' along every row and column");
-          shift = parity;  // doubled coordinates need row + column even
-        }
-        add(cells, tok, {static_cast<int>(col) + shift, static_cast<int>(r), 0}, n["map"], "topology.map");
-      }
-    }
-    // Cells are numbered from the bottom row up, left to right, so that maps labelled the way
-    // the papers do (bottom-left first) list their cells in label order.
-    std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) {
-      return a.coord[1] != b.coord[1] ? a.coord[1] > b.coord[1] : a.coord[0] < b.coord[0];
-    });
-    bool diagonals = n["diagonals"] ? boolean(n["diagonals"], "topology.diagonals") : false;
-    if (cells.empty()) fail(n["map"], "topology.map", "the map has no cells");
-    if (static_cast<int>(cells.size()) > kMaxCells) fail(n["map"], "topology.map", "too many cells");
-    sc_.topology = type == "square" ? Topology::square(cells, diagonals) : Topology::hex(cells);
-  } else if (type == "voxel") {
-    if (!n["floors"] || !n["floors"].IsSequence() || n["floors"].size() == 0)
-      fail(n["floors"] ? n["floors"] : n, "topology.floors",
-           "expected 'floors': a list of drawn floors, lowest first");
-    int z = 0;
-    for (const auto& floor : n["floors"]) {
-      std::string field = "topology.floors[" + std::to_string(z) + "]";
-      auto rows = read_grid(floor, field);
-      int h = static_cast<int>(rows.size());
-      for (int r = 0; r < h; ++r)
-        for (std::size_t col = 0; col < rows[r].size(); ++col)
-          add(cells, rows[r][col], {static_cast<int>(col), h - 1 - r, z}, floor, field);  // top row = Forth
-      ++z;
-    }
-    if (cells.empty()) fail(n["floors"], "topology.floors", "the map has no cells");
-    // Lowest floor first, then from the Back row Forth, then from Left to Right.
-    std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) {
-      return std::array{a.coord[2], a.coord[1], a.coord[0]} < std::array{b.coord[2], b.coord[1], b.coord[0]};
-    });
-    sc_.topology = Topology::voxel(cells);
-  } else if (type == "graph") {
-    if (!n["moves"] || !n["moves"].IsSequence() || n["moves"].size() == 0)
-      fail(n["moves"] ? n["moves"] : n, "topology.moves", "expected 'moves': the list of move names");
-    std::vector<std::string> moves;
-    for (const auto& m : n["moves"]) {
-      std::string name = scalar(m, "topology.moves");
-      if (name == "Stay")
-        fail(m, "topology.moves", "'Stay' is the stay action (rules.stay_action), not a move");
-      if (std::find(moves.begin(), moves.end(), name) != moves.end())
-        fail(m, "topology.moves", "move '" + name + "' is listed twice");
-      moves.push_back(name);
-    }
-    if (moves.size() > 200) fail(n["moves"], "topology.moves", "too many moves");
-    const YAML::Node& cn = n["cells"];
-    if (!cn || !cn.IsMap() || cn.size() == 0)
-      fail(cn ? cn : n, "topology.cells",
-           "expected 'cells': a mapping from each cell label to {move: next cell}");
-    int i = 0;
-    for (auto it = cn.begin(); it != cn.end(); ++it, ++i) {
-      std::string label = scalar(it->first, "topology.cells");
-      add(cells, label, {i, 0, 0}, it->first, "topology.cells." + label);
-    }
-    std::vector<std::vector<int>> next(cells.size(), std::vector<int>(moves.size(), Topology::kNone));
-    i = 0;
-    for (auto it = cn.begin(); it != cn.end(); ++it, ++i) {
-      std::string field = "topology.cells." + cells[i].label;
-      if (it->second.IsNull()) continue;  // a dead end
-      require_map(it->second, field);
-      for (auto mv = it->second.begin(); mv != it->second.end(); ++mv) {
-        std::string mname = scalar(mv->first, field);
-        auto m = std::find(moves.begin(), moves.end(), mname);
-        if (m == moves.end())
-          fail(mv->first, field + "." + mname, "unknown move '" + mname + "' (not in topology.moves)");
-        std::string to = scalar(mv->second, field + "." + mname);
-        auto t = std::find_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.label == to; });
-        if (t == cells.end()) fail(mv->second, field + "." + mname, "no cell labelled '" + to + "'");
-        next[i][m - moves.begin()] = static_cast<int>(t - cells.begin());
-      }
-    }
-    sc_.topology = Topology::graph(cells, moves, next);
-  } else {
-    fail(n["type"], "topology.type", "unknown topology type '" + type + "' (square, hex, voxel or graph)");
-  }
+  if (type == "square" && !imported.empty() && imported != "map")
+    sc_.topology = imported_topology(n, imported);
+  else if (type == "square" || type == "hex")
+    sc_.topology = drawn_topology(n, type);
+  else if (type == "voxel")
+    sc_.topology = voxel_topology(n);
+  else  // graph
+    sc_.topology = graph_topology(n);
   if (const auto& ob = n["obstacles"]) {
     for (const auto& o : list_or_one(ob, "topology.obstacles"))
       sc_.topology.set_blocked(cell_ref(o, "topology.obstacles", true), true);
   }
+}
+
+// A token of a drawn map becomes a cell: '.' is no cell, '#' an unlabelled obstacle.
+void Loader::add_cell(DrawnCells& drawn, const std::string& tok, std::array<int, 3> coord,
+                      const YAML::Node& where, const std::string& field) const {
+  if (tok == ".") return;
+  Cell c;
+  c.coord = coord;
+  if (tok == "#") {
+    c.label = "#" + std::to_string(++drawn.obstacles);
+    c.blocked = true;
+  } else {
+    if (tok[0] == '#') fail(where, field, "a label may not start with '#' (a lone '#' is an obstacle)");
+    c.label = tok;
+  }
+  if (!drawn.labels.insert(c.label).second) fail(where, field, "the label '" + tok + "' is used twice");
+  drawn.cells.push_back(c);
+}
+
+// A square map in another tool's format (movingai, openspiel, pogema).
+Topology Loader::imported_topology(const YAML::Node& n, const std::string& key) {
+  ImportedGrid g = import_grid(n[key], key);
+  grid_width_ = g.width;
+  grid_height_ = g.height;
+  placed_robots_ = g.robots;
+  int free = 0;
+  for (const auto& c : g.cells) free += c.blocked ? 0 : 1;
+  if (free == 0) fail(n[key], "topology." + key, "the map has no free cell");
+  if (static_cast<int>(g.cells.size()) > kMaxCells)
+    fail(n[key], "topology." + key,
+         "the map has " + std::to_string(g.cells.size()) + " cells, more than the " +
+             std::to_string(kMaxCells) + " a scenario may have");
+  bool diagonals = n["diagonals"] ? boolean(n["diagonals"], "topology.diagonals") : false;
+  Topology t = Topology::square(std::move(g.cells), diagonals);
+  // Benchmark maps have free cells walled in on every side: no move leads in or out, so no
+  // robot can ever be there; they become obstacles rather than states without an action.
+  for (int c = 0; c < t.num_cells(); ++c) {
+    bool isolated = !t.cell(c).blocked;
+    for (int m = 0; m < t.num_moves() && isolated; ++m) isolated = t.neighbour(c, m) == Topology::kNone;
+    if (isolated) t.set_blocked(c, true);
+  }
+  return t;
+}
+
+// A square or hexagonal map drawn as rows of cell labels (`map`).
+Topology Loader::drawn_topology(const YAML::Node& n, const std::string& type) const {
+  if (!n["map"]) fail(n, "topology.map", "missing key 'map' (the map drawn as rows of cell labels)");
+  auto rows = read_grid(n["map"], "topology.map");
+  DrawnCells drawn;
+  int parity = -1;  // hex: the parity of row + column that every hexagon of this map shares
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    for (std::size_t col = 0; col < rows[r].size(); ++col) {
+      const std::string& tok = rows[r][col];
+      int shift = 0;
+      if (type == "hex" && tok != ".") {
+        int p = static_cast<int>((r + col) % 2);
+        if (parity < 0) parity = p;
+        if (p != parity)
+          fail(n["map"], "topology.map",
+               "hex map: cell '" + tok + "' (row " + std::to_string(r + 1) + ", column " +
+                   std::to_string(col + 1) +
+                   ") is not on a hexagon position; hexagons alternate with '.' along every row and column");
+        shift = parity;  // doubled coordinates need row + column even
+      }
+      add_cell(drawn, tok, {static_cast<int>(col) + shift, static_cast<int>(r), 0}, n["map"], "topology.map");
+    }
+  }
+  // Cells are numbered from the bottom row up, left to right, so that maps labelled the way
+  // the papers do (bottom-left first) list their cells in label order.
+  std::vector<Cell>& cells = drawn.cells;
+  std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) {
+    return a.coord[1] != b.coord[1] ? a.coord[1] > b.coord[1] : a.coord[0] < b.coord[0];
+  });
+  bool diagonals = n["diagonals"] ? boolean(n["diagonals"], "topology.diagonals") : false;
+  if (cells.empty()) fail(n["map"], "topology.map", "the map has no cells");
+  if (static_cast<int>(cells.size()) > kMaxCells) fail(n["map"], "topology.map", "too many cells");
+  return type == "square" ? Topology::square(cells, diagonals) : Topology::hex(cells);
+}
+
+// A 3-D map drawn floor by floor (`floors`, lowest first).
+Topology Loader::voxel_topology(const YAML::Node& n) const {
+  if (!n["floors"] || !n["floors"].IsSequence() || n["floors"].size() == 0)
+    fail(n["floors"] ? n["floors"] : n, "topology.floors",
+         "expected 'floors': a list of drawn floors, lowest first");
+  DrawnCells drawn;
+  int z = 0;
+  for (const auto& floor : n["floors"]) {
+    std::string field = "topology.floors[" + std::to_string(z) + "]";
+    auto rows = read_grid(floor, field);
+    int h = static_cast<int>(rows.size());
+    for (int r = 0; r < h; ++r)
+      for (std::size_t col = 0; col < rows[r].size(); ++col)
+        add_cell(drawn, rows[r][col], {static_cast<int>(col), h - 1 - r, z}, floor,
+                 field);  // top row = Forth
+    ++z;
+  }
+  std::vector<Cell>& cells = drawn.cells;
+  if (cells.empty()) fail(n["floors"], "topology.floors", "the map has no cells");
+  // Lowest floor first, then from the Back row Forth, then from Left to Right.
+  std::stable_sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) {
+    return std::array{a.coord[2], a.coord[1], a.coord[0]} < std::array{b.coord[2], b.coord[1], b.coord[0]};
+  });
+  return Topology::voxel(cells);
+}
+
+// A general graph: named moves and, for each cell, where each move leads (`moves`, `cells`).
+Topology Loader::graph_topology(const YAML::Node& n) const {
+  if (!n["moves"] || !n["moves"].IsSequence() || n["moves"].size() == 0)
+    fail(n["moves"] ? n["moves"] : n, "topology.moves", "expected 'moves': the list of move names");
+  std::vector<std::string> moves;
+  for (const auto& m : n["moves"]) {
+    std::string name = scalar(m, "topology.moves");
+    if (name == "Stay")
+      fail(m, "topology.moves", "'Stay' is the stay action (rules.stay_action), not a move");
+    if (std::find(moves.begin(), moves.end(), name) != moves.end())
+      fail(m, "topology.moves", "move '" + name + "' is listed twice");
+    moves.push_back(name);
+  }
+  if (moves.size() > 200) fail(n["moves"], "topology.moves", "too many moves");
+  const YAML::Node& cn = n["cells"];
+  if (!cn || !cn.IsMap() || cn.size() == 0)
+    fail(cn ? cn : n, "topology.cells",
+         "expected 'cells': a mapping from each cell label to {move: next cell}");
+  DrawnCells drawn;
+  int i = 0;
+  for (auto it = cn.begin(); it != cn.end(); ++it, ++i) {
+    std::string label = scalar(it->first, "topology.cells");
+    add_cell(drawn, label, {i, 0, 0}, it->first, "topology.cells." + label);
+  }
+  const std::vector<Cell>& cells = drawn.cells;
+  std::vector<std::vector<int>> next(cells.size(), std::vector<int>(moves.size(), Topology::kNone));
+  i = 0;
+  for (auto it = cn.begin(); it != cn.end(); ++it, ++i) {
+    std::string field = "topology.cells." + cells[i].label;
+    if (it->second.IsNull()) continue;  // a dead end
+    require_map(it->second, field);
+    for (auto mv = it->second.begin(); mv != it->second.end(); ++mv) {
+      std::string mname = scalar(mv->first, field);
+      auto m = std::find(moves.begin(), moves.end(), mname);
+      if (m == moves.end())
+        fail(mv->first, field + "." + mname, "unknown move '" + mname + "' (not in topology.moves)");
+      std::string to = scalar(mv->second, field + "." + mname);
+      auto t = std::find_if(cells.begin(), cells.end(), [&](const Cell& c) { return c.label == to; });
+      if (t == cells.end()) fail(mv->second, field + "." + mname, "no cell labelled '" + to + "'");
+      next[i][m - moves.begin()] = static_cast<int>(t - cells.begin());
+    }
+  }
+  return Topology::graph(cells, moves, next);
 }
 
 // A map in another tool's format: inline (a value of several lines, e.g. a YAML block `|`)

@@ -51,6 +51,8 @@ if(NASHGRID_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+  # the libFuzzer convention: checks that random bytes cannot pass (a checkpoint's checksum) are off
+  add_compile_definitions(FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
 endif()
 
 # The nashgrid command is linked statically (not under the sanitizers, which need shared
@@ -374,6 +376,8 @@ if(NASHGRID_BENCH)
   target_compile_definitions(bench_command_bench PRIVATE NASHGRID_BINARY="$<TARGET_FILE:nashgrid>"
                              NASHGRID_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_dependencies(bench_command_bench nashgrid)
+  target_compile_definitions(bench_checkpoint_bench PRIVATE NASHGRID_BINARY="$<TARGET_FILE:nashgrid>")
+  add_dependencies(bench_checkpoint_bench nashgrid)
   target_compile_definitions(bench_analysis_bench PRIVATE NASHGRID_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()
 

@@ -87,8 +87,11 @@ void run_train(const TrainArgs& a) {
     std::int64_t step = every > 0 ? every - run.steps_done() % every : chunk;
     std::int64_t n = run.advance(std::min<std::int64_t>(step, 1 << 14));
     if (config.steps > 0) bar.add(n);
-    if (every > 0 && run.steps_done() % every == 0 && !run.done()) checkpoint.save(run);
+    // Written and flushed on a thread of its own while the run goes on (its bytes are taken
+    // now); a failure is reported at the next save or below.
+    if (every > 0 && run.steps_done() % every == 0 && !run.done()) checkpoint.save_in_background(run);
   }
+  checkpoint.wait();
   bar.finish();
   TrainingResult result = run.finish();
   if (!out.empty()) {

@@ -217,9 +217,12 @@ TEST(ReliabilityCommand, ResumeRefusesAnotherScenarioOrOptionsAndSaysWhatDiffers
   std::ofstream(dir / "checkpoint.ckpt", std::ios::binary) << text;
   const auto old = resume(same, "");
   EXPECT_EQ(old.code, 2) << old.out;
-  EXPECT_NE(old.out.find("written by another version of nashgrid (nashgrid-training-checkpoint-v3"),
+  EXPECT_NE(old.out.find((dir / "checkpoint.ckpt").string() +
+                         ": byte 0: this checkpoint is in the text format of an earlier version of nashgrid "
+                         "(nashgrid-training-checkpoint-v3); this version reads its binary format 6 only"),
             std::string::npos)
       << old.out;
+  EXPECT_TRUE(one_line(old.out)) << old.out;
   std::filesystem::remove_all(dir);
 }
 

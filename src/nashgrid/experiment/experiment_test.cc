@@ -21,6 +21,7 @@
 #include "nashgrid/experiment/statistics.h"
 #include "nashgrid/experiment/training.h"
 #include "nashgrid/game/compile.h"
+#include "nashgrid/learning/state_io.h"
 #include "nashgrid/scenario/loader.h"
 
 namespace nashgrid {
@@ -361,20 +362,39 @@ TEST(Training, CheckpointFilesAppendTheHistoryAndResumeExactly) {
   files.restore(run);
   EXPECT_EQ(run.steps_done(), 2700);
   EXPECT_EQ(read_file(dir / "checkpoint.history"), run.history_since(0, 0));  // the extra chunk is gone
+  // Saves in the background (as `train` makes them) resume the same way.
   while (!run.done()) {
     run.advance(700);
-    if (!run.done()) files.save(run);
+    if (!run.done()) files.save_in_background(run);
+    if (run.steps_done() == 4100) {
+      files.wait();
+      TrainingRun other(g, c, &exact);
+      CheckpointFiles(dir).restore(other);
+      EXPECT_EQ(other.steps_done(), 4100);
+      while (!other.done()) other.advance(1000);
+      EXPECT_EQ(all_outputs(g, other.finish()), whole);
+    }
   }
+  files.wait();
   EXPECT_EQ(all_outputs(g, run.finish()), whole);
   files.remove();
   EXPECT_FALSE(std::filesystem::exists(dir / "checkpoint.ckpt"));
   EXPECT_FALSE(std::filesystem::exists(dir / "checkpoint.history"));
+  // A background save that fails says so at the next call (here: its folder is a file).
+  std::ofstream(dir / "a-file") << "x";
+  CheckpointFiles broken(dir / "a-file" / "sub");
+  TrainingRun fresh(g, c, &exact);
+  broken.save_in_background(fresh);
+  EXPECT_THROW(broken.wait(), IoError);
+  broken.wait();  // the error is reported once
   std::filesystem::remove_all(dir);
 }
 
-// Issue 10, item 12: a damaged checkpoint is refused at the file, line and column of the bad
-// item, in the state file or in the history file (they are read as one text).
-TEST(Training, DamagedCheckpointNamesFileLineAndColumn) {
+// Issue 10, items 11 and 12: a damaged checkpoint is refused in one line naming the file and
+// the byte where the damage is found: the block whose checksum fails (a changed byte in the
+// state file, in the second chunk of the history), the item that is wrong in a block whose
+// checksum holds, a file cut short. A checkpoint of the text formats (1 to 5) says so.
+TEST(Training, DamagedCheckpointNamesFileAndByte) {
   auto g = test_games::corridor_game(3, 3, Rational(9, 10));
   auto exact = exact_reference(g, {});
   auto c = small_config(Algorithm::kNashQ, 6000, 0.7);
@@ -383,40 +403,76 @@ TEST(Training, DamagedCheckpointNamesFileLineAndColumn) {
       std::filesystem::temp_directory_path() / ("nashgrid-ckdamage-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  // Replaces the token after `tag` in `file` with "x1"; returns where it started.
-  const auto damage = [&](const std::filesystem::path& file, const std::string& tag) {
-    {
-      TrainingRun run(g, c, &exact);
-      CheckpointFiles files(dir);
-      run.advance(2000);
-      files.save(run);
-    }
-    std::string text = read_file(file);
-    const std::size_t at = text.find(tag) + tag.size() + 1;
-    text.replace(at, text.find_first_of(" \n", at) - at, "x1");
-    std::ofstream(file, std::ios::binary | std::ios::trunc) << text;
-    const std::size_t nl = text.rfind('\n', at - 1);
-    return SourceLocation{file.string(),
-                          static_cast<int>(std::count(text.begin(), text.begin() + at, '\n')) + 1,
-                          static_cast<int>(at - (nl == std::string::npos ? 0 : nl + 1)) + 1, ""};
+  const auto state = dir / "checkpoint.ckpt", history = dir / "checkpoint.history";
+  std::size_t first_chunk = 0;
+  const auto two_saves = [&] {
+    TrainingRun run(g, c, &exact);
+    CheckpointFiles files(dir);
+    run.advance(2000);
+    files.save(run);
+    first_chunk = std::filesystem::file_size(history);
+    run.advance(1000);
+    files.save(run);
   };
-  for (const auto& [file, tag] : {std::pair{dir / "checkpoint.ckpt", std::string("#counters")},
-                                  std::pair{dir / "checkpoint.history", std::string("#chunk")}}) {
-    const SourceLocation want = damage(file, tag);
-    ASSERT_GT(want.line, 1) << file;  // a line and a column that are not trivially 1
-    ASSERT_GT(want.column, 1) << file;
+  const auto expect_error = [&](const std::filesystem::path& file, const std::string& says,
+                                const char* what) {
     TrainingRun run(g, c, &exact);
     CheckpointFiles files(dir);
     try {
       files.restore(run);
-      ADD_FAILURE() << "no error for " << file;
+      ADD_FAILURE() << "no error for " << what;
     } catch (const InputError& e) {
-      EXPECT_EQ(e.where().file, want.file) << e.what();
-      EXPECT_EQ(e.where().line, want.line) << e.what();
-      EXPECT_EQ(e.where().column, want.column) << e.what();
-      EXPECT_NE(std::string(e.what()).find("bad integer 'x1'"), std::string::npos) << e.what();
+      EXPECT_EQ(e.where().file, file.string()) << what << ": " << e.what();
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << what << ": " << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
     }
+  };
+  const auto flip = [](const std::filesystem::path& file, std::size_t at) {
+    std::string bytes = read_file(file);
+    ASSERT_LT(at, bytes.size());
+    bytes[at] = static_cast<char>(bytes[at] ^ 0x10);
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  };
+  two_saves();
+  {  // the files as saved restore (the cases below fail because of the damage alone)
+    TrainingRun run(g, c, &exact);
+    CheckpointFiles files(dir);
+    files.restore(run);
+    EXPECT_EQ(run.steps_done(), 3000);
   }
+  flip(state, std::filesystem::file_size(state) / 2);
+  expect_error(state, "byte 0: checkpoint is damaged or from another run: checksum mismatch", "state");
+  two_saves();
+  const auto history_size = std::filesystem::file_size(history);
+  ASSERT_GT(history_size, first_chunk + 40);
+  flip(history, first_chunk + 30);
+  expect_error(
+      history,
+      "byte " + std::to_string(first_chunk) + ": checkpoint is damaged or from another run: checksum",
+      "history");
+  two_saves();
+  std::filesystem::resize_file(history, history_size - 3);
+  expect_error(history,
+               "byte " + std::to_string(first_chunk) +
+                   ": checkpoint is damaged or from another run: the file "
+                   "ends inside a block",
+               "history cut short");
+  // A block whose checksum holds but whose second section is not the one expected: the byte
+  // of that item (20 header bytes, then '#', a length byte and the 23 letters of the first tag).
+  StateWriter w;
+  w.tag("nashgrid-training-state");
+  w.tag("counters");
+  std::ofstream(state, std::ios::binary | std::ios::trunc) << w.bytes();
+  expect_error(state, "byte 45: checkpoint is damaged or from another run: expected section 'identity'",
+               "item");
+  // Format 5 and earlier were text.
+  std::ofstream(state, std::ios::binary | std::ios::trunc)
+      << "\n#nashgrid-training-checkpoint-v5\n#identity 3 a b c\n";
+  expect_error(state,
+               "this checkpoint is in the text format of an earlier version of nashgrid "
+               "(nashgrid-training-checkpoint-v5); this version reads its binary format 6 only: run the "
+               "training again without --resume",
+               "text format");
   std::filesystem::remove_all(dir);
 }
 

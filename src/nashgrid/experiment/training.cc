@@ -25,8 +25,8 @@ std::string hex(double v) {
   std::snprintf(buf, sizeof buf, "%a", v);
   return buf;
 }
-constexpr const char* kMagic = "nashgrid-training-checkpoint-v5";
-constexpr std::string_view kMagicPrefix = "#nashgrid-training-checkpoint-";
+// The first tag of a run's state (the format's version is in each block's header).
+constexpr const char* kMagic = "nashgrid-training-state";
 
 // FNV-1a, 64 bits: enough to tell two games apart (not a defence against forgery).
 struct Fnv {
@@ -442,7 +442,7 @@ std::string TrainingRun::checkpoint_state() const {
   w.tag("learner");
   learner_->save(w);
   w.tag("end");
-  return w.text();
+  return w.bytes();
 }
 
 std::string TrainingRun::history_since(std::size_t episodes_from, std::size_t records_from) const {
@@ -475,28 +475,19 @@ std::string TrainingRun::history_since(std::size_t episodes_from, std::size_t re
     w.f64(c.sup_norm_nearest);
     w.i64(c.equilibrium_match_any);
   }
-  return w.text();
+  return w.bytes();
 }
 
 std::string TrainingRun::checkpoint() const { return checkpoint_state() + history_since(0, 0); }
 
 void TrainingRun::restore(const std::string& text, const std::string& source, std::size_t history_at,
                           const std::string& history_source) {
-  {
-    // A checkpoint of another format version: say so instead of "damaged".
-    const std::string_view all(text);
-    const std::size_t b = std::min(all.find_first_not_of(" \n"), all.size());
-    const std::string_view head = all.substr(b, all.find_first_of(" \n", b) - b);
-    if (head.starts_with(kMagicPrefix) && head.substr(1) != kMagic)
-      throw InputError({source, 0, 0, ""}, "this checkpoint was written by another version of nashgrid (" +
-                                               std::string(head.substr(1, 48)) + "; this one reads " +
-                                               kMagic + "): run the training again without --resume");
-  }
+  // Another format (the text of formats 1 to 5 included) is named as such by the reader.
   StateReader r(text, source, history_at, history_source);
   r.tag(kMagic);
   r.tag("identity");
   const std::uint64_t n_words = r.u64();
-  if (n_words > 1000) throw InputError(r.where("identity"), "bad checkpoint: too many identity words");
+  if (n_words > 1000) r.error("identity", "bad checkpoint: too many identity words");
   std::vector<std::string> was;
   for (std::uint64_t i = 0; i < n_words; ++i) was.push_back(r.str());
   if (const auto now = identity(); was != now)
@@ -510,7 +501,7 @@ void TrainingRun::restore(const std::string& text, const std::string& source, st
   episodes_done_ = r.i64();
   auto s = r.i64();
   if (s < 0 || s >= game_->num_states() || game_->is_terminal(static_cast<StateId>(s)))
-    throw InputError(r.where("counters"), "bad state in checkpoint");
+    r.error("counters", "bad state in checkpoint");
   state_ = static_cast<StateId>(s);
   discount_power_ = r.f64();
   r.f64s(returns_);
@@ -522,7 +513,7 @@ void TrainingRun::restore(const std::string& text, const std::string& source, st
   r.tag("records");
   const std::uint64_t want_episodes = r.u64(), want_records = r.u64();
   if (want_episodes > text.size() || want_records > text.size())
-    throw InputError(r.where("records"), "checkpoint is damaged: impossible record count");
+    r.error("records", "checkpoint is damaged: impossible record count");
   r.tag("learner");
   learner_->load(r);
   r.tag("end");
@@ -537,7 +528,7 @@ void TrainingRun::restore(const std::string& text, const std::string& source, st
     r.tag("chunk");
     const std::uint64_t e0 = r.u64(), ne = r.u64(), c0 = r.u64(), nc = r.u64();
     if (e0 != episodes_.size() || c0 != checkpoints_.size() || ne > text.size() || nc > text.size())
-      throw InputError(r.where("chunk"), "checkpoint history is damaged: records out of order");
+      r.error("chunk", "checkpoint history is damaged: records out of order");
     for (std::uint64_t i = 0; i < ne; ++i) {
       EpisodeRecord e;
       e.episode = r.i64();
@@ -569,10 +560,10 @@ void TrainingRun::restore(const std::string& text, const std::string& source, st
     }
   }
   if (episodes_.size() != want_episodes || checkpoints_.size() != want_records)
-    throw InputError(r.where("records"),
-                     "checkpoint history is incomplete: " + std::to_string(episodes_.size()) + " of " +
-                         std::to_string(want_episodes) + " episodes, " + std::to_string(checkpoints_.size()) +
-                         " of " + std::to_string(want_records) + " metric records");
+    r.error("records", "checkpoint history is incomplete: " + std::to_string(episodes_.size()) + " of " +
+                           std::to_string(want_episodes) + " episodes, " +
+                           std::to_string(checkpoints_.size()) + " of " + std::to_string(want_records) +
+                           " metric records");
 }
 
 TrainingResult train(const StochasticGame& game, const TrainingConfig& config, const ExactReference* exact,

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <numeric>
 
 #include "nashgrid/core/error.h"
@@ -64,7 +65,7 @@ TEST(StateIo, DoublesRoundTripBitForBit) {
   w.f64s(v);
   w.u64(~std::uint64_t{0});
   w.i64(-5);
-  StateReader r(w.text(), "t");
+  StateReader r(w.bytes(), "t");
   r.tag("x");
   auto back = r.f64s();
   ASSERT_EQ(back.size(), v.size());
@@ -78,6 +79,49 @@ TEST(StateIo, DoublesRoundTripBitForBit) {
   EXPECT_TRUE(r.at_end());
   StateReader bad("#y 1", "f.ckpt");
   EXPECT_THROW(bad.tag("x"), InputError);
+}
+
+// The binary format's integers (varints, zigzag for signed ones) at their edges, items spread
+// over several blocks, and the checksum: every change of one byte of a block is refused.
+TEST(StateIo, IntegersAtTheirEdgesAndEveryDamagedByteIsRefused) {
+  const std::vector<std::uint64_t> us{
+      0, 1, 127, 128, 16383, 16384, ~std::uint64_t{0} >> 1, ~std::uint64_t{0}};
+  const std::vector<std::int64_t> is{
+      0, -1, 1, -64, 64, std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::max()};
+  StateWriter a, b;
+  a.tag("u");
+  for (auto u : us) a.u64(u);
+  b.tag("i");
+  for (auto i : is) b.i64(i);
+  b.str("two words");
+  b.u64s(us);
+  const std::string bytes = a.bytes() + b.bytes();
+  StateReader r(bytes, "t");
+  r.tag("u");
+  for (auto u : us) EXPECT_EQ(r.u64(), u);
+  EXPECT_FALSE(r.at_end());
+  r.tag("i");
+  for (auto i : is) EXPECT_EQ(r.i64(), i);
+  EXPECT_EQ(r.str(), "two words");
+  std::vector<std::uint64_t> back(us.size());
+  r.u64s(back);
+  EXPECT_EQ(back, us);
+  EXPECT_TRUE(r.at_end());
+  const std::string one = a.bytes();
+  for (std::size_t i = 0; i < one.size(); ++i)
+    for (int bit = 0; bit < 8; ++bit) {
+      std::string damaged = one;
+      damaged[i] = static_cast<char>(damaged[i] ^ (1 << bit));
+      StateReader d(damaged, "d.ckpt");
+      bool refused = false;
+      try {
+        d.tag("u");
+        for (std::size_t k = 0; k < us.size(); ++k) d.u64();
+      } catch (const InputError& e) {
+        refused = std::string(e.what()).starts_with("d.ckpt: byte 0: ");
+      }
+      EXPECT_TRUE(refused) << "byte " << i << " bit " << bit;
+    }
 }
 
 TEST(Algorithms, NamesRoundTrip) {
@@ -240,7 +284,7 @@ TEST(Learners, SaveAndLoadContinueIdentically) {
     StateWriter w;
     a->save(w);
     auto b = make_learner(g, o);
-    StateReader r(w.text(), "mem");
+    StateReader r(w.bytes(), "mem");
     b->load(r);
     EXPECT_TRUE(r.at_end());
     Rng ra(4), rb(4);

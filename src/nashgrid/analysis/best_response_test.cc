@@ -22,13 +22,15 @@ namespace {
 double value_scale(const StochasticGame& game) {
   double scale = 1;
   for (std::size_t k = 0; k < game.num_outcome_kinds(); ++k)
-    for (double r : game.outcome_kind(static_cast<std::uint32_t>(k)).reward) scale = std::max(scale, std::abs(r));
+    for (double r : game.outcome_kind(static_cast<std::uint32_t>(k)).reward)
+      scale = std::max(scale, std::abs(r));
   return scale / (1 - game.discount());
 }
 
 // Value iteration for one player against the others' strategies, every joint action's
 // probability recomputed in every sweep.
-std::vector<double> direct_best_response(const StochasticGame& game, const StationaryPolicy& policy, int player) {
+std::vector<double> direct_best_response(const StochasticGame& game, const StationaryPolicy& policy,
+                                         int player) {
   const double beta = game.discount(), scale = value_scale(game);
   std::vector<double> values(game.num_states(), 0.0), by_action;
   for (int it = 0; it < 100000; ++it) {

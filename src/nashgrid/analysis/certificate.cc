@@ -292,70 +292,87 @@ double payoff_scale(const StochasticGame& game) {
   return scale / (1 - game.discount());
 }
 
+// The stages of certify(), in the order it runs them. Each takes the certificate of the
+// stage before (or the double fixed point, for the first) and returns the best one so far.
+
+// 1-3. The double profile as exact rationals (rationalize), its exact values (the linear
+// system of the profile's chain) and every one-shot deviation gain (certify_exact). A game too
+// large to evaluate exactly gets the double evaluation, marked unchecked.
+Certificate certify_rational_profile(const StochasticGame& game, const StationaryPolicy& policy,
+                                     double tolerance, int threads) {
+  try {
+    return certify_exact(game, rationalize(game, policy, tolerance), threads);
+  } catch (const ModelError& e) {
+    Certificate c(rationalize(game, policy, tolerance));
+    c.status = Certificate::Status::kUnchecked;
+    c.unchecked_reason = e.what();
+    for (double v : evaluate_policy(game, policy)) c.values.push_back(rational_from_double(v));
+    c.state_ok.assign(game.num_states(), 0);
+    return c;
+  }
+}
+
+// 4. Two players: rounds of exact refinement of the states where someone mixes; each is a
+// step of the fixed-support fixed-point map, which ends at once when the fixed point is
+// rational with small denominators. The rounds are few because the denominators of an
+// irrational fixed point grow with each one. Returns the first exact certificate, or the one
+// of smallest gain.
+Certificate refine_mixed_states(const StochasticGame& game, const StationaryPolicy& policy, Certificate best,
+                                int threads) {
+  ExactPolicy exact = best.policy;  // refined apart from the best certificate so far
+  std::vector<Rational> values = best.values;
+  for (int round = 0; round < 4; ++round) {
+    if (!refine(game, exact, values)) break;
+    // Refinement repairs rounding, not a wrong profile: it may not move far from the input.
+    double moved = 0;
+    for (StateId s = 0; s < game.num_states(); ++s) {
+      auto a = exact.state_strategies(s);
+      auto b = policy.state_strategies(s);
+      for (std::size_t k = 0; k < a.size(); ++k) moved = std::max(moved, std::abs(a[k].get_d() - b[k]));
+    }
+    if (moved > 1e-6) break;
+    Certificate c = certify_exact(game, exact, threads);
+    if (c.status == Certificate::Status::kExact) return c;
+    values = c.values;
+    if (c.max_gain < best.max_gain) best = std::move(c);
+  }
+  return best;
+}
+
+// 5. A profile within the tolerance is approximate. With the supports fixed the values
+// solve polynomial equations; where they can be solved in closed form, either the exact
+// rational equilibrium follows (returned, certified exactly) or the values are proven
+// irrational (said in the certificate).
+Certificate solve_values_in_closed_form(const StochasticGame& game, Certificate best, int threads) {
+  best.status = Certificate::Status::kApproximate;
+  auto forms = algebraic_values(game, best);
+  bool all_rational = !forms.empty();
+  for (const auto& f : forms) {
+    best.value_forms.push_back(f.describe());
+    best.proven_irrational = best.proven_irrational || f.proven_irrational;
+    all_rational = all_rational && f.rational;
+  }
+  if (all_rational) {
+    std::vector<Rational> values = best.values;
+    for (const auto& f : forms) values[static_cast<std::size_t>(f.state) * 2 + f.player] = f.exact;
+    ExactPolicy candidate = best.policy;
+    refine(game, candidate, values);
+    Certificate c = certify_exact(game, candidate, threads);
+    if (c.status == Certificate::Status::kExact) return c;
+  }
+  return best;
+}
+
 }  // namespace
 
 Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, double tolerance,
                     int threads) {
-  ExactPolicy exact = rationalize(game, policy, tolerance);
-  Certificate best = [&] {
-    try {
-      return certify_exact(game, std::move(exact), threads);
-    } catch (const ModelError& e) {
-      // Too large to evaluate exactly: report the double evaluation, marked unchecked.
-      Certificate c(rationalize(game, policy, tolerance));
-      c.status = Certificate::Status::kUnchecked;
-      c.unchecked_reason = e.what();
-      for (double v : evaluate_policy(game, policy)) c.values.push_back(rational_from_double(v));
-      c.state_ok.assign(game.num_states(), 0);
-      return c;
-    }
-  }();
-  if (best.status == Certificate::Status::kUnchecked) return best;
-  if (best.status == Certificate::Status::kExact) return best;
-  exact = best.policy;  // refined below, apart from the best certificate so far
-  if (game.num_players() == 2) {
-    // Rounds of exact refinement; each is a step of the fixed-support fixed-point map, which
-    // ends at once when the fixed point is rational with small denominators. The rounds are
-    // few because the denominators of an irrational fixed point grow with each one.
-    std::vector<Rational> values = best.values;
-    for (int round = 0; round < 4; ++round) {
-      if (!refine(game, exact, values)) break;
-      // Refinement repairs rounding, not a wrong profile: it may not move far from the input.
-      double moved = 0;
-      for (StateId s = 0; s < game.num_states(); ++s) {
-        auto a = exact.state_strategies(s);
-        auto b = policy.state_strategies(s);
-        for (std::size_t k = 0; k < a.size(); ++k) moved = std::max(moved, std::abs(a[k].get_d() - b[k]));
-      }
-      if (moved > 1e-6) break;
-      Certificate c = certify_exact(game, exact, threads);
-      if (c.status == Certificate::Status::kExact) return c;
-      values = c.values;
-      if (c.max_gain < best.max_gain) best = std::move(c);
-    }
-  }
-  if (best.max_gain.get_d() <= tolerance * payoff_scale(game)) {
-    best.status = Certificate::Status::kApproximate;
-    // With the supports fixed the values solve polynomial equations; where they can be
-    // solved in closed form, either the exact rational equilibrium follows or the values are
-    // proven irrational.
-    auto forms = algebraic_values(game, best);
-    bool all_rational = !forms.empty();
-    for (const auto& f : forms) {
-      best.value_forms.push_back(f.describe());
-      best.proven_irrational = best.proven_irrational || f.proven_irrational;
-      all_rational = all_rational && f.rational;
-    }
-    if (all_rational) {
-      std::vector<Rational> values = best.values;
-      for (const auto& f : forms) values[static_cast<std::size_t>(f.state) * 2 + f.player] = f.exact;
-      ExactPolicy candidate = best.policy;
-      refine(game, candidate, values);
-      Certificate c = certify_exact(game, candidate, threads);
-      if (c.status == Certificate::Status::kExact) return c;
-    }
-  }
-  return best;
+  Certificate c = certify_rational_profile(game, policy, tolerance, threads);
+  if (c.status == Certificate::Status::kUnchecked || c.status == Certificate::Status::kExact) return c;
+  if (game.num_players() == 2) c = refine_mixed_states(game, policy, std::move(c), threads);
+  if (c.status == Certificate::Status::kExact) return c;
+  if (c.max_gain.get_d() > tolerance * payoff_scale(game)) return c;  // violated: stays so
+  return solve_values_in_closed_form(game, std::move(c), threads);
 }
 
 std::size_t certificate_memory(const StochasticGame& game) {

@@ -62,11 +62,15 @@ std::size_t certificate_memory(const StochasticGame& game);
 Certificate certify_exact(const StochasticGame& game, const ExactPolicy& policy, int threads = 1);
 Certificate certify_exact(const StochasticGame& game, ExactPolicy&& policy, int threads = 1);
 
-// Certifies a profile computed in doubles: rounds it to small rationals, then, keeping each
-// state's supports, re-solves the indifference conditions exactly against the exact values
-// (two players; a few rounds) until the exact check passes. If no exact fixed point turns up,
-// the best rational profile is reported as an epsilon-equilibrium when its epsilon is within
-// `tolerance` times the game's payoff scale, else as violated.
+// Certifies a profile computed in doubles (a fixed point of Nash value iteration), in stages,
+// each a function of certificate.cc taking the certificate of the stage before:
+//  1-3. the profile rounded to small rationals, its exact values and every one-shot
+//       deviation gain (certify_exact); an exact equilibrium ends here;
+//  4.   two players: keeping each state's supports, the indifference conditions re-solved
+//       exactly against the exact values, a few rounds, each checked exactly again;
+//  5.   no exact fixed point: the best rational profile is an epsilon-equilibrium when its
+//       epsilon is within `tolerance` times the game's payoff scale (its values then solved in
+//       closed form where they can be: see algebraic_values.h), else violated.
 Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, double tolerance = 1e-9,
                     int threads = 1);
 

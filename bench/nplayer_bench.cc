@@ -137,8 +137,8 @@ void BM_NplayerSolver(benchmark::State& st) {
   });
 }
 
-// The same games, a mixed equilibrium asked for (no pure pass) as StageSolver asks for one when
-// a stage game has no pure equilibrium: the small supports first, then the simplicial path.
+// The same games, a mixed equilibrium asked for (no pure pass), the small supports first
+// (NplayerOptions::small_supports), then the simplicial path.
 void BM_NplayerSolverMixed(benchmark::State& st) {
   const GamePool gs(shape(st), pool_size(2000), 11);
   NplayerSolver solver;
@@ -151,8 +151,8 @@ void BM_NplayerSolverMixed(benchmark::State& st) {
   });
 }
 
-// The mixed path without the small-support pass (`nashgrid solve --method simpdiv`, and
-// StageSolver's mixed path before the pass): the simplicial path always runs.
+// The mixed path without the small-support pass first, as StageSolver and `nashgrid solve
+// --method simpdiv` run it: the simplicial path always runs.
 void BM_NplayerSolverSimpdiv(benchmark::State& st) {
   const GamePool gs(shape(st), pool_size(2000), 11);
   NplayerSolver solver;

@@ -171,7 +171,6 @@ int main(int argc, char** argv) {
       for (bool mixed : {false, true}) {
         NplayerOptions opt;
         opt.mixed_only = mixed;
-        opt.small_supports = true;  // as StageSolver solves a stage game without a pure equilibrium
         const auto t0 = std::chrono::steady_clock::now();
         const auto r = solver.solve(g, opt);
         const double us =

@@ -30,7 +30,7 @@ namespace nashgrid {
 
 struct NplayerOptions {
   bool mixed_only = false;          // skip the pure pass (ask for a mixed, possibly pure, profile)
-  bool small_supports = false;      // step 2 (StageSolver's hot path); off: `solve --method simpdiv`
+  bool small_supports = false;      // step 2 first (fast; not StageSolver's: see stage_solver.cc)
   double tolerance = 1e-9;          // regret tolerance, relative to the game's payoff range
   int max_restarts = 400;           // over all sequences (the mesh halved at each restart of one)
   long max_pivots = 20000;          // per restart of the first sequence (x4 per sequence)

@@ -207,9 +207,9 @@ TEST(NplayerSolver, GameWhoseFirstRestartsStallIsSolved) {
 
 // Game 59538 of the 6x6x6 pool (seed 11, uniform payoffs), once the one failure of issue 11's
 // 10^5-game count: with a mixed equilibrium asked for, every restart sequence of simplicial
-// subdivision spent its pivots (2 M in all, ~3-10 s) at regret ~3e-5. The mixed path as
-// StageSolver runs it tries the small supports first and ends at once; without them first
-// (`solve --method simpdiv`), they are tried when the first run stalls.
+// subdivision spent its pivots (2 M in all, ~3-10 s) at regret ~3e-5. With the small
+// supports first the solver ends at once; without them first (StageSolver, `solve --method
+// simpdiv`), they are tried when the first simplicial run stalls, and it ends too.
 TEST(NplayerSolver, MixedEquilibriumOfThe6x6x6FailureGame) {
   const auto g = to_double(
       read_nfg(std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/nplayer_6x6x6_mixed_failure.nfg"));

@@ -103,8 +103,7 @@ std::string write_unsolved(const NormalFormGame<double>& g) {
 }  // namespace
 
 // n != 2: the pure equilibria in profile order, picked by the rule; if none, the n-player
-// solver (small supports in closed form, else simplicial subdivision and Newton on the
-// support; regret check).
+// solver (simplicial subdivision, Newton on the support, regret check).
 void StageSolver::solve_nplayer(std::span<const int> num_actions, std::span<const double> payoffs,
                                 std::span<double> strategies, std::span<double> values, double tol) {
   Workspace& w = *ws_;
@@ -127,8 +126,11 @@ void StageSolver::solve_nplayer(std::span<const int> num_actions, std::span<cons
     }
   } else {
     NplayerOptions opt;
+    // Not the small supports first (nplayer_small_support.h): the first support that works
+    // jumps between equilibria as the payoffs move, and Nash value iteration under first:0 on
+    // three robots in an open 3x3 room then cycles (period 2, 10 states); the simplicial path
+    // from the centroid follows one equilibrium as the stage game changes a little.
     opt.mixed_only = true;
-    opt.small_supports = true;
     const NplayerResult r = w.nplayer.solve(g, opt);
     if (!r.found) {
       char what[160];

@@ -12,6 +12,7 @@
 #include "nashgrid/analysis/stage_table.h"
 #include "nashgrid/core/error.h"
 #include "nashgrid/report/analysis_output.h"
+#include "nashgrid/report/analysis_run.h"
 
 namespace nashgrid::python {
 namespace {
@@ -73,57 +74,34 @@ std::shared_ptr<Analysis> analyze(GamePtr game, const std::string& scenario, con
   auto a = std::make_shared<Analysis>(std::move(game), scenario, selection);
   const StochasticGame& g = *a->game;
   if (max_iterations < 0) throw InputError({"", 0, 0, "max_iterations"}, "must be >= 0");
-  if (all_states)
-    for (StateId s = 0; s < g.num_states(); ++s)
-      if (!g.is_terminal(s)) a->states.push_back(s);
-  for (const auto& label : state_labels) {
-    auto s = g.find_state_by_label(label);
-    if (!s)
-      throw InputError({"--state", 0, 0, label},
-                       "no such state in " + scenario + " (write the robots' cell labels, robot 1 first)");
-    if (std::find(a->states.begin(), a->states.end(), *s) == a->states.end()) a->states.push_back(*s);
-  }
-  if (a->states.empty()) a->states.push_back(g.start_state());
-  const auto rules = default_selection_rules(g);
   const std::string name = a->rule.name();
-  bool run_search = !search.is_none() && search.cast<bool>();
-  if (!search.is_none() && !search.cast<bool>())
-    a->search_note = "Selection-rule search: off (--no-search; --search runs all " +
-                     std::to_string(rules.size()) + " rules)";
-  else if (search.is_none() && selection_given)
-    a->search_note = "Selection-rule search: off (--selection " + name + " alone; --search runs all " +
-                     std::to_string(rules.size()) + " rules)";
-  else if (search.is_none() && g.num_states() > kDefaultSearchStates)
-    a->search_note = "Selection-rule search: off (the game has " + std::to_string(g.num_states()) +
-                     " states, more than " + std::to_string(kDefaultSearchStates) + "; --search runs all " +
-                     std::to_string(rules.size()) + " rules)";
-  else
-    run_search = true;
   bool interrupted = false;
+  AnalysisRequest request;
+  request.scenario = scenario;
+  request.rule = a->rule;
+  request.rule_given = selection_given;
+  if (!search.is_none()) request.search = search.cast<bool>();
+  request.state_labels = state_labels;
+  request.all_states = all_states;
+  request.options.max_iterations = max_iterations;
+  request.options.on_sweep = [&interrupted](const NashValueIterationProgress&) {  // Ctrl-C stops the sweeps
+    py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() != 0) interrupted = true;
+    return !interrupted;
+  };
+  request.stopped = [&interrupted] { return interrupted; };
   {
     py::gil_scoped_release release;
-    NashValueIterationOptions vo;
-    vo.selection = a->rule;
-    vo.max_iterations = max_iterations;
-    vo.on_sweep = [&interrupted](const NashValueIterationProgress&) {  // Ctrl-C stops the sweeps
-      py::gil_scoped_acquire acquire;
-      if (PyErr_CheckSignals() != 0) interrupted = true;
-      return !interrupted;
-    };
-    // The analyzed rule as the command chooses it (the default one, or the next certified).
-    AnalyzedRuleOptions ao;
-    ao.fallback = !selection_given;
-    ao.search_follows = run_search;
-    ao.limit = g.num_states() > kDefaultSearchStates && !run_search ? kBigGameFallbackRules : 0;
-    ao.limit_reason = "on a game of more than " + std::to_string(kDefaultSearchStates) + " states";
-    AnalyzedRule ar = analyze_rule(g, a->rule, vo, ao);
+    AnalysisRun run = run_analysis(g, request);
     if (!interrupted) {
-      if (run_search) a->found = find_equilibria(g, rules, vo, {}, ar.known());
-      a->fallback = selection_fallback(g, ar);
-      a->rule = ar.chosen().rule;
-      a->vi = std::move(ar.chosen().vi);
-      a->cert = std::move(*ar.chosen().certificate);
-      a->nc = nash_conv(g, to_double(g, a->cert.policy));
+      a->states = run.report.states;
+      a->search_note = run.report.search_note;
+      a->found = std::move(run.report.found);
+      a->fallback = run.report.fallback;
+      a->nc = run.report.nc;
+      a->rule = run.analyzed->chosen().rule;
+      a->vi = std::move(run.vi());
+      a->cert = std::move(*run.analyzed->chosen().certificate);
     }
   }
   if (interrupted) throw py::error_already_set();

@@ -27,6 +27,7 @@
 #include "nashgrid/core/error.h"
 #include "nashgrid/game/compile.h"
 #include "nashgrid/report/analysis_output.h"
+#include "nashgrid/report/analysis_run.h"
 
 namespace nashgrid::cli {
 namespace {
@@ -196,75 +197,24 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
                 gib(certificate_memory(g)) + "), more than " + gib(limit));
     }
     vo.on_sweep = [&progress](const NashValueIterationProgress& p) { return progress(p); };
-    const auto rules = default_selection_rules(g);
-    const bool big = g.num_states() > kDefaultSearchStates;
-    std::string search_note;
-    // Every selection rule costs a full solve and certificate: by default only for small games.
-    bool run_search = o->search;
-    if (o->no_search)
-      search_note = "Selection-rule search: off (--no-search; --search runs all " +
-                    std::to_string(rules.size()) + " rules)";
-    else if (!o->search && selection->count() > 0)
-      search_note = "Selection-rule search: off (--selection " + rule.name() + " alone; --search runs all " +
-                    std::to_string(rules.size()) + " rules)";
-    else if (!o->search && big)
-      search_note = "Selection-rule search: off (the game has " + std::to_string(g.num_states()) +
-                    " states, more than " + std::to_string(kDefaultSearchStates) + "; --search runs all " +
-                    std::to_string(rules.size()) + " rules)";
-    else
-      run_search = true;
-    // Without --selection, a default rule that reaches no fixed point is not the answer: the next
-    // rules are tried (all of them on small games, a few on big ones; see analyze_rule).
-    AnalyzedRuleOptions ao;
-    ao.fallback = selection->count() == 0;
-    ao.search_follows = run_search;
-    ao.limit = big && !run_search ? kBigGameFallbackRules : 0;
-    ao.limit_reason = "on a game of more than " + std::to_string(kDefaultSearchStates) + " states";
-    ao.threads = o->threads;
-    ao.before_rule = [&progress](const SelectionRule& r) { progress.start_rule(r.name()); };
-    AnalyzedRule ar = analyze_rule(g, rule, vo, ao);
-    NashValueIterationResult& vi = ar.chosen().vi;
-    const Certificate& cert = *ar.chosen().certificate;
-    const SelectionRule& analyzed = ar.chosen().rule;
-    AnalysisReport a;
-    a.scenario = o->scenario.scenario;
-    a.game = &g;
-    a.vi = &vi;
-    a.cert = &cert;
-    a.selection = analyzed.name();
-    a.fallback = selection_fallback(g, ar);
-    if (big && cert.status == Certificate::Status::kExact) {
-      // Proven exactly: no deviation gains anything (one-shot deviation principle), so the
-      // NashConv is 0 without the three evaluations in doubles a big game would cost.
-      for (int p = 0; p < g.num_players(); ++p) {
-        const double v =
-            nearest_double(cert.values[static_cast<std::size_t>(g.start_state()) * g.num_players() + p]);
-        a.nc.profile_value.push_back(v);
-        a.nc.best_response_value.push_back(v);
-        a.nc.gain.push_back(0);
-      }
-    } else {
-      a.nc = nash_conv(g, to_double(g, cert.policy));
-    }
-    if (o->all_states) {
-      for (StateId s = 0; s < g.num_states(); ++s)
-        if (!g.is_terminal(s)) a.states.push_back(s);
-    }
-    for (const auto& label : o->states) {
-      auto s = g.find_state_by_label(label);
-      if (!s)
-        throw InputError({"--state", 0, 0, label}, "no such state in " + o->scenario.scenario +
-                                                       " (write the robots' cell labels, robot 1 first)");
-      if (std::find(a.states.begin(), a.states.end(), *s) == a.states.end()) a.states.push_back(*s);
-    }
-    if (a.states.empty()) a.states.push_back(g.start_state());
-    a.search_note = search_note;
-    if (run_search) {
-      a.found = find_equilibria(g, rules, vo, ao.before_rule, ar.known());
-    }
+    AnalysisRequest request;
+    request.scenario = o->scenario.scenario;
+    request.rule = rule;
+    request.rule_given = selection->count() > 0;
+    if (o->search) request.search = true;
+    if (o->no_search) request.search = false;
+    request.state_labels = o->states;
+    request.all_states = o->all_states;
+    request.options = vo;
+    request.threads = o->threads;
+    request.before_rule = [&progress](const SelectionRule& r) { progress.start_rule(r.name()); };
+    AnalysisRun run = run_analysis(g, request);
+    AnalysisReport& a = run.report;
+    const NashValueIterationResult& vi = run.vi();
+    const SelectionRule& analyzed = run.analyzed->chosen().rule;
     progress.clear();
     if (o->compare)
-      a.comparisons = compare_with_paper(o->scenario.scenario, parse_overrides(o->scenario.sets), g, cert);
+      a.comparisons = compare_with_paper(o->scenario.scenario, parse_overrides(o->scenario.sets), g, *a.cert);
     emit(o->format == "json" ? analysis_json(a, o->exact) : analysis_text(a), o->output);
     // The analyzed rule found no fixed point: the output says how; the exit code says so too.
     // (Searched rules without one are listed in the output, each with how it ended.)

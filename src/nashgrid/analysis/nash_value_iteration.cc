@@ -9,18 +9,10 @@
 #include "nashgrid/analysis/distributed_sweep.h"
 #include "nashgrid/analysis/parallel.h"
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/random.h"
 
 namespace nashgrid {
 namespace {
-
-std::uint64_t mix64(std::uint64_t x) {
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ULL;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebULL;
-  x ^= x >> 31;
-  return x;
-}
 
 // Which actions each player's selected strategy in s uses: the identity of the selected
 // stage equilibrium, up to the (continuous) probabilities.

@@ -9,6 +9,14 @@
 
 namespace nashgrid {
 
+// splitmix64's output function: a bijection of 64-bit words in which every output bit depends
+// on every input bit. The generator's seeding, Zobrist keys and hashes of profiles use it.
+inline std::uint64_t mix64(std::uint64_t x) {
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
 class Rng {
  public:
   explicit Rng(std::uint64_t seed = 0) { reseed(seed); }

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "nashgrid/core/error.h"
+#include "nashgrid/core/random.h"
 #include "nashgrid/equilibrium/lemke_howson_workspace.h"
 #include "nashgrid/equilibrium/polytope_form.h"
 #include "nashgrid/equilibrium/verify.h"
@@ -34,13 +35,7 @@ long double_pivot_limit(int m, int n) {
 // 64-bit key of one variable in one of the two bases (Zobrist hashing: the key of a basis
 // pair is the xor of its members' keys, updated in O(1) per pivot).
 std::uint64_t zobrist(int var, bool in_p) {
-  std::uint64_t x = static_cast<std::uint64_t>(var) * 2 + (in_p ? 1 : 0) + 0x9e3779b97f4a7c15ULL;
-  x ^= x >> 30;
-  x *= 0xbf58476d1ce4e5b9ULL;
-  x ^= x >> 27;
-  x *= 0x94d049bb133111ebULL;
-  x ^= x >> 31;
-  return x;
+  return mix64(static_cast<std::uint64_t>(var) * 2 + (in_p ? 1 : 0) + 0x9e3779b97f4a7c15ULL);
 }
 
 template <class Num>

@@ -91,12 +91,16 @@ std::string binary() {
   return other != nullptr && *other != '\0' ? other : NASHGRID_BINARY;
 }
 
-void run(benchmark::State& st, const std::string& args) {
-  const std::string cmd = "exec " + binary() + " " + args + " > /dev/null 2>&1";
+// Runs a shell command per iteration; child_cpu_ms is its CPU time (user + system).
+void run_process(benchmark::State& st, const std::string& cmd) {
   const double cpu0 = children_cpu_seconds();
   for (auto _ : st)
     if (std::system(cmd.c_str()) != 0) st.SkipWithError(("failed: " + cmd).c_str());
   st.counters["child_cpu_ms"] = 1e3 * (children_cpu_seconds() - cpu0) / static_cast<double>(st.iterations());
+}
+
+void run(benchmark::State& st, const std::string& args) {
+  run_process(st, "exec " + binary() + " " + args + " > /dev/null 2>&1");
 }
 
 void BM_SolveStartUp2x2(benchmark::State& st) {
@@ -125,6 +129,21 @@ void BM_LrsnashPerGame1000Games6x6(benchmark::State& st) {
   }
   for (auto _ : st)
     if (std::system(cmd.c_str()) != 0) st.SkipWithError("lrsnash failed");
+}
+
+// Issue 16 item 4: every extreme equilibrium of one random 20x20 game (payoffs 0..99), the
+// command against lrsnash, each a process; minutes each (run them with
+// --benchmark_filter=20x20). child_cpu_ms is the process's CPU time.
+void BM_SolveAll20x20(benchmark::State& st) {
+  run(st, "solve " + (game_folder(20, 1) / "nfg" / "00000.nfg").string() + " --method all --exact");
+}
+void BM_LrsnashAll20x20(benchmark::State& st) {
+  if (!fs::exists("/usr/bin/lrsnash")) {
+    st.SkipWithError("lrsnash not installed");
+    return;
+  }
+  run_process(st, "exec /usr/bin/lrsnash '" + (game_folder(20, 1) / "lrs" / "00000.lrs").string() +
+                      "' > /dev/null 2>&1");
 }
 
 void BM_TrainNashQPaper1(benchmark::State& st) {
@@ -171,6 +190,8 @@ BENCHMARK(BM_ShowBuiltin)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ValidateFile)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SolveFolder1000Games6x6)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_LrsnashPerGame1000Games6x6)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_SolveAll20x20)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_LrsnashAll20x20)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 BENCHMARK(BM_TrainNashQPaper1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_TrainNashQPaper1InProcess)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK(BM_TrainCeqUPaper1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);

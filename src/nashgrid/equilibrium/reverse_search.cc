@@ -459,6 +459,29 @@ std::vector<Equilibrium<Rational>> search_exact(const Bimatrix<Rational>& game,
   return EquilibriumSearch<mpz_class>(game, za, zb, za, control).run();
 }
 
+// A vertex of P or Q with more tight inequalities than its dimension: a basic variable at
+// zero in some lex-feasible basis (every real vertex has one, and such a basis is at a real
+// vertex with one tight label more than the nonbasic ones).
+struct DegenerateVertexFound {};
+
+template <class Num>
+bool has_degenerate_vertex(const Num* a, const Num* b, int m, int n, const EnumerationControl& control) {
+  LexDictionary<Num> p, q;
+  detail::init_polytopes(a, b, m, n, p, q);
+  for (const LexDictionary<Num>* root : {&p, &q}) {
+    ReverseSearch<Num> search;
+    try {
+      search.run(*root, control, true, [](LexDictionary<Num>& d) {
+        for (int r = 0; r < d.rows(); ++r)
+          if (LexDictionary<Num>::sign(d.rhs(r)) == 0) throw DegenerateVertexFound{};
+      });
+    } catch (const DegenerateVertexFound&) {
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<Equilibrium<Rational>> extreme_equilibria_reverse_search(const Bimatrix<Rational>& game,
@@ -484,6 +507,25 @@ std::vector<Equilibrium<Rational>> extreme_equilibria_reverse_search(const Bimat
   }
   in_order(out);
   return out;
+}
+
+bool is_degenerate(const Bimatrix<Rational>& game, const EnumerationControl& control) {
+  if (game.rows <= 0 || game.cols <= 0) throw Error("is_degenerate: the game has no actions");
+  if (game.rows + game.cols > 64) throw Error("is_degenerate: more than 64 actions in all");
+  std::vector<mpz_class> za, zb;
+  detail::integer_form(game.a, za);
+  detail::integer_form(game.b, zb);
+  std::vector<std::int64_t> a64, b64;
+  if (detail::to_int64(za, a64) && detail::to_int64(zb, b64)) {
+    try {
+      stats = {};
+      return has_degenerate_vertex(a64.data(), b64.data(), game.rows, game.cols, control);
+    } catch (const IntegerOverflow&) {
+      // restart in GMP integers
+    }
+  }
+  stats = {};
+  return has_degenerate_vertex(za.data(), zb.data(), game.rows, game.cols, control);
 }
 
 ReverseSearchStats last_reverse_search_stats() { return stats; }

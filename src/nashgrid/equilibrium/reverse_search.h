@@ -61,6 +61,17 @@ struct ResourceLimitError : Error {
 std::vector<Equilibrium<Rational>> extreme_equilibria_reverse_search(const Bimatrix<Rational>& game,
                                                                      const EnumerationControl& control = {});
 
+// Whether the game is degenerate (von Stengel 2007, "Equilibrium computation for two-player
+// games in strategic and extensive form", Def. 3.2): some mixed strategy with a support of k
+// actions has more than k pure best responses. Then support enumeration can miss equilibria
+// (unequal supports, components). Exact: a mixed strategy x != 0 of P = {x >= 0, B^T x <= 1}
+// (and y of Q) has as tight inequalities its zeros and its best responses, and a face of points
+// with more than m labels has a vertex with them, so the game is degenerate exactly when a
+// vertex of P or Q has more than m (n) tight inequalities; both polytopes are walked by reverse
+// search, which stops at the first such vertex. The control bounds the walk (bases counted
+// over both; EnumerationStopped). Throws Error when rows + cols > 64.
+bool is_degenerate(const Bimatrix<Rational>& game, const EnumerationControl& control = {});
+
 // Counts of the last reverse search on this thread (for benchmarks and tests).
 struct ReverseSearchStats {
   std::uint64_t bases = 0;          // lex-feasible bases visited in the searched polytope

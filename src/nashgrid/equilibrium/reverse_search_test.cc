@@ -114,6 +114,76 @@ TEST(ReverseSearch, DegenerateVerticesCountedOnce) {
   EXPECT_GT(faces, 0u);
 }
 
+// Issue 10: is_degenerate against the definition checked directly on 2 x n games (and, by
+// symmetry, on their transposes). Player 1's mixed strategies are (1 - p, p); column j pays
+// her opponent B(0, j) + p (B(1, j) - B(0, j)). That side is degenerate when at p = 0 or p = 1
+// two columns tie at the top, or at some p in (0, 1) three do (such a p is where two of the
+// lines cross). Player 2's side: a column where both rows pay the same (a pure strategy with
+// two best responses; with two rows no mixed one can have more than two).
+bool degenerate_by_definition_2xn(const Bimatrix<Rational>& g) {
+  const int n = g.cols;
+  for (int j = 0; j < n; ++j)
+    if (g.A(0, j) == g.A(1, j)) return true;
+  const auto ties_at = [&](const Rational& p) {
+    Rational best;
+    int count = 0;
+    for (int j = 0; j < n; ++j) {
+      const Rational v = g.B(0, j) + p * (g.B(1, j) - g.B(0, j));
+      if (count == 0 || v > best) {
+        best = v;
+        count = 1;
+      } else if (v == best) {
+        ++count;
+      }
+    }
+    return count;
+  };
+  if (ties_at(Rational(0)) > 1 || ties_at(Rational(1)) > 1) return true;
+  for (int j = 0; j < n; ++j)
+    for (int k = j + 1; k < n; ++k) {
+      const Rational sj = g.B(1, j) - g.B(0, j), sk = g.B(1, k) - g.B(0, k);
+      if (sj == sk) continue;
+      const Rational p = (g.B(0, k) - g.B(0, j)) / (sj - sk);
+      if (p > 0 && p < 1 && ties_at(p) > 2) return true;
+    }
+  return false;
+}
+
+TEST(Degeneracy, MatchesTheDefinitionOn2xnGames) {
+  Rng rng(20261222);
+  int degenerate = 0, nondegenerate = 0;
+  for (int t = 0; t < 900; ++t) {
+    const int n = 2 + t % 4;
+    const auto g = random_game(rng, 2, n, t % 3 == 2 ? 2 : t % 3);  // payoffs 0..2, -5..4, 0..99
+    const bool want = degenerate_by_definition_2xn(g);
+    EXPECT_EQ(is_degenerate(g), want) << "game " << t;
+    EXPECT_EQ(is_degenerate(g.transposed()), want) << "transposed game " << t;
+    (want ? degenerate : nondegenerate) += 1;
+  }
+  EXPECT_GT(degenerate, 100);
+  EXPECT_GT(nondegenerate, 100);
+  // Hand cases: a 3x3 game with a tie only in a mixed strategy's best responses: the row
+  // mixing rows 0 and 1 equally makes all three columns pay 1 (support 2, three best responses).
+  EXPECT_TRUE(is_degenerate(game(3, 3, {1, 0, 0, 0, 1, 0, 0, 0, 1}, {2, 1, 0, 0, 1, 2, 0, 0, 3})));
+  EXPECT_FALSE(is_degenerate(game(2, 2, {1, -1, -1, 1}, {-1, 1, 1, -1})));  // matching pennies
+  EXPECT_TRUE(is_degenerate(game(2, 3, {0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0})));
+  // Support enumeration misses equilibria of a degenerate game, checked by hand: the column
+  // player is indifferent everywhere (B's rows are constant), the row player plays matching.
+  // Against y = (1/2, 1/2) both rows pay 1/2, so (T, y) and (B, y) are extreme equilibria too;
+  // support enumeration (equal support sizes) finds only (T, L) and (B, R).
+  const auto missing = game(2, 2, {1, 0, 0, 1}, {2, 2, 1, 1});
+  EXPECT_TRUE(is_degenerate(missing));
+  EXPECT_EQ(str(support_enumeration(missing)), "(1 0 )(1 0 ) u=1,2\n(0 1 )(0 1 ) u=1,1\n");
+  EXPECT_EQ(str(extreme_equilibria_reverse_search(missing)),
+            "(1 0 )(1 0 ) u=1,2\n(1 0 )(1/2 1/2 ) u=1/2,2\n(0 1 )(1/2 1/2 ) u=1/2,1\n(0 1 )(0 1 ) u=1,1\n");
+  // Generic payoffs: nondegenerate (with probability one); the control bounds the walk.
+  const auto generic = random_game(rng, 8, 8, 3);
+  EXPECT_FALSE(is_degenerate(generic));
+  EnumerationControl control;
+  control.max_vertices = 5;
+  EXPECT_THROW(is_degenerate(generic, control), EnumerationStopped);
+}
+
 TEST(ReverseSearch, StopsWhenTold) {
   Rng rng(3);
   const auto g = random_game(rng, 9, 9, 2);

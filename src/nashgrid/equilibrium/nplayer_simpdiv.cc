@@ -79,7 +79,7 @@ bool SimplicialSubdivision::refactor() {
 
 SimplicialPath SimplicialSubdivision::run(const NormalFormGame<double>& game,
                                           const std::vector<double>& start, double delta, double step,
-                                          long max_pivots) {
+                                          long max_pivots, std::chrono::steady_clock::time_point deadline) {
   SimplicialPath out;
   game_ = &game;
   n_ = game.num_players();
@@ -132,6 +132,11 @@ SimplicialPath SimplicialSubdivision::run(const NormalFormGame<double>& game,
   int enter = m;  // position of the vertex entering the basis
   std::vector<double> row_r(m);
   for (long pivot = 0; pivot < max_pivots; ++pivot) {
+    if ((pivot & 255) == 255 && deadline != std::chrono::steady_clock::time_point{} &&
+        std::chrono::steady_clock::now() >= deadline) {
+      out.out_of_time = true;
+      return out;
+    }
     ++out.pivots;
     vertex_at(enter);
     label(vert, col_.data());

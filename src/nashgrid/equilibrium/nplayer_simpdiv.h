@@ -18,6 +18,7 @@
 // the search close to where it ended. Degenerate pivots are resolved by the lexicographic rule.
 #pragma once
 
+#include <chrono>
 #include <vector>
 
 #include "nashgrid/equilibrium/normal_form.h"
@@ -25,17 +26,19 @@
 namespace nashgrid::nplayer {
 
 struct SimplicialPath {
-  bool ended = false;     // reached level 1 (false: pivot budget spent or numerical breakdown)
-  long pivots = 0;        // pivots of this run
-  std::vector<double> s;  // the approximate fixed point as a flat mixed profile
+  bool ended = false;        // reached level 1 (false: pivot budget spent or numerical breakdown)
+  bool out_of_time = false;  // stopped at the deadline (then ended = false)
+  long pivots = 0;           // pivots of this run
+  std::vector<double> s;     // the approximate fixed point as a flat mixed profile
 };
 
 class SimplicialSubdivision {
  public:
   // One run of the homotopy from the flat profile `start` with mesh `delta` (in probability
-  // units), the projection map's step `step` / payoff range, at most `max_pivots` pivots.
+  // units), the projection map's step `step` / payoff range, at most `max_pivots` pivots,
+  // and not past the steady-clock `deadline` (checked every 256 pivots; the epoch: none).
   SimplicialPath run(const NormalFormGame<double>& game, const std::vector<double>& start, double delta,
-                     double step, long max_pivots);
+                     double step, long max_pivots, std::chrono::steady_clock::time_point deadline = {});
 
  private:
   void label(const std::vector<int>& vertex, double* out);

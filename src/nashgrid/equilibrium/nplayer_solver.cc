@@ -88,11 +88,21 @@ NplayerResult NplayerSolver::solve(const NormalFormGame<double>& game, const Npl
   double step = opt.step;
   long budget = opt.max_total_pivots;
   for (int restart = 0; restart < opt.max_restarts && budget > 0; ++restart) {
-    const SimplicialPath path = simpdiv_.run(game, start, delta, step,
-                                             std::min(opt.max_pivots << (2 * std::min(sequence, 8)), budget));
+    if (opt.deadline != std::chrono::steady_clock::time_point{} &&
+        std::chrono::steady_clock::now() >= opt.deadline) {
+      res.out_of_time = true;
+      break;
+    }
+    const SimplicialPath path =
+        simpdiv_.run(game, start, delta, step,
+                     std::min(opt.max_pivots << (2 * std::min(sequence, 8)), budget), opt.deadline);
     budget -= path.pivots;
     ++res.restarts;
     res.pivots += path.pivots;
+    if (path.out_of_time) {
+      res.out_of_time = true;
+      break;
+    }
     if (!path.ended) {
       step = opt.step * kSteps[sequence++ % 5];
       for (int p = 0; p < n; ++p) {

@@ -13,6 +13,7 @@
 // on every player's regret of a stated rational profile (an epsilon-equilibrium certificate).
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ struct NplayerOptions {
   int max_restarts = 400;           // over all sequences (the mesh halved at each restart of one)
   long max_pivots = 20000;          // per restart of the first sequence (x4 per sequence)
   long max_total_pivots = 2000000;  // over all restarts: then found = false
+  // A steady-clock time after which no pivot is made (checked every 256 pivots and at each
+  // restart; then found = false and out_of_time); the epoch (the default): none.
+  std::chrono::steady_clock::time_point deadline{};
   double initial_mesh = 0.5;
   double step = 4;  // the projection map's step, in units of 1 / payoff range
 };
@@ -38,10 +42,11 @@ struct NplayerResult {
   bool pure = false;  // from the pure pass
   std::vector<std::vector<double>> strategies;
   std::vector<double> payoffs;
-  double max_regret = 0;  // in payoff units, computed in doubles
-  int restarts = 0;       // simplicial runs
-  long pivots = 0;        // over all runs
-  bool newton = false;    // polished by Newton on a support
+  double max_regret = 0;     // in payoff units, computed in doubles
+  int restarts = 0;          // simplicial runs
+  long pivots = 0;           // over all runs
+  bool newton = false;       // polished by Newton on a support
+  bool out_of_time = false;  // stopped by NplayerOptions::deadline before a profile verified
 };
 
 class NplayerSolver {

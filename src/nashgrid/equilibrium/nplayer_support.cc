@@ -123,9 +123,14 @@ class SupportSystem {
 
 std::vector<Equilibrium<double>> support_search_equilibria(const NormalFormGame<double>& game,
                                                            const SupportSearchOptions& opt) {
+  return support_search(game, opt).equilibria;
+}
+
+SupportSearchResult support_search(const NormalFormGame<double>& game, const SupportSearchOptions& opt) {
   const int n = game.num_players();
-  std::vector<Equilibrium<double>> found;
-  if (n == 0) return found;
+  SupportSearchResult result;
+  std::vector<Equilibrium<double>>& found = result.equilibria;
+  if (n == 0) return result;
   double lo = 0, hi = 0;
   if (!game.payoffs().empty()) {
     lo = *std::min_element(game.payoffs().begin(), game.payoffs().end());
@@ -162,7 +167,16 @@ std::vector<Equilibrium<double>> support_search_equilibria(const NormalFormGame<
     std::vector<std::size_t> idx(n, 0);
     while (true) {
       for (int p = 0; p < n; ++p) support[p] = combos[p][idx[p]];
-      if (++tried > opt.max_support_profiles) return found;
+      if (tried == opt.max_support_profiles) {
+        result.stopped = SupportSearchResult::Stop::kMaxSupportProfiles;
+        return result;
+      }
+      if ((tried & 15) == 0 && tried > 0 && opt.deadline != std::chrono::steady_clock::time_point{} &&
+          std::chrono::steady_clock::now() >= opt.deadline) {
+        result.stopped = SupportSearchResult::Stop::kTimeLimit;
+        return result;
+      }
+      result.support_profiles = ++tried;
       SupportSystem sys(game, support);
       const int m = sys.size();
       for (int start = 0; start < opt.newton_starts; ++start) {
@@ -213,13 +227,13 @@ std::vector<Equilibrium<double>> support_search_equilibria(const NormalFormGame<
         if (dup) break;
         e.payoffs = expected_payoffs(game, e.strategies);
         found.push_back(std::move(e));
-        if (opt.max_equilibria != 0 && found.size() >= opt.max_equilibria) return found;
+        if (opt.max_equilibria != 0 && found.size() >= opt.max_equilibria) return result;
         break;
       }
       if (next_combination(std::span<std::size_t>(idx), [&](int p) { return combos[p].size(); }) < 0) break;
     }
   }
-  return found;
+  return result;
 }
 
 }  // namespace nashgrid

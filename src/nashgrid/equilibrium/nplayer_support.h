@@ -7,6 +7,7 @@
 // (verify.h) is within tolerance. For two players the system is linear and Newton is exact.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -22,7 +23,22 @@ struct SupportSearchOptions {
   std::uint64_t seed = 0;
   double tolerance = 1e-9;  // regret tolerance, relative to the payoff range
   bool skip_pure = false;   // start at total support size n + 1
+  // A steady-clock time after which no further support profile is tried (checked every 16);
+  // the epoch (the default): none.
+  std::chrono::steady_clock::time_point deadline{};
 };
+
+struct SupportSearchResult {
+  std::vector<Equilibrium<double>> equilibria;  // in search order (as below)
+  std::uint64_t support_profiles = 0;           // support profiles whose systems were solved
+  // Why support profiles were left untried (the list may lack equilibria of those); kNone also
+  // when the search stopped at max_equilibria.
+  enum class Stop { kNone, kMaxSupportProfiles, kTimeLimit } stopped = Stop::kNone;
+};
+
+// The search below, with what it went through and why it stopped.
+SupportSearchResult support_search(const NormalFormGame<double>& game,
+                                   const SupportSearchOptions& options = {});
 
 // Equilibria found by the search, in search order (payoffs included). Equilibria that are
 // found twice (from different supports) are reported once.

@@ -171,7 +171,7 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
                 "show the paper's published values beside ours (paper-1, paper-2)");
   cmd->add_option("-o,--output", o->output, "write to this file (atomically) instead of stdout");
   cmd->callback([o, selection] {
-    SelectionRule rule = SelectionRule::parse(o->selection);
+    SelectionRule rule = parse_option("--selection", [&] { return SelectionRule::parse(o->selection); });
     StochasticGame g = compile_from_args(o->scenario);
     SweepProgress progress(!o->quiet && isatty(STDERR_FILENO) == 1, g.num_states());
     NashValueIterationOptions vo;

@@ -79,7 +79,7 @@ void run_view(const ViewArgs& a) {
   in.game = &g;
   std::unique_ptr<Certificate> cert;
   if (a.equilibrium != "none") {
-    SelectionRule rule = SelectionRule::parse(a.equilibrium);
+    SelectionRule rule = parse_option("--equilibrium", [&] { return SelectionRule::parse(a.equilibrium); });
     NashValueIterationOptions vo;
     vo.selection = rule;
     NashValueIterationResult vi = nash_value_iteration(g, vo);

@@ -6,6 +6,8 @@
 #include <functional>
 #include <string>
 
+#include "nashgrid/core/error.h"
+
 namespace nashgrid::cli {
 
 // `setup` adds the subcommand `name` (with its options and callback) to the top-level app.
@@ -21,6 +23,20 @@ inline constexpr int kExitIncomplete = 4;
 struct ReportedFailure {
   int code = 2;
 };
+
+// The value of a command-line option, parsed by a layer's function (SelectionRule::parse,
+// LearningRate::parse, ...): an InputError it throws that names no file is thrown again with
+// the option, as the user types it (`--selection`), as its field, so that every option's error
+// names the option; the layers' own field names ("selection") are for their other callers.
+template <class Parse>
+auto parse_option(const std::string& option, Parse&& parse) -> decltype(parse()) {
+  try {
+    return parse();
+  } catch (const InputError& e) {
+    if (!e.where().file.empty()) throw;
+    throw InputError({"", 0, 0, option}, e.what_only());
+  }
+}
 
 // Writes text to stdout, or atomically to `path` when it is non-empty.
 void emit(const std::string& text, const std::string& path = "");

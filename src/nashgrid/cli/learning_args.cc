@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "nashgrid/cli/command.h"
 #include "nashgrid/core/error.h"
 
 namespace nashgrid::cli {
@@ -72,9 +73,9 @@ void add_learning_args(CLI::App* cmd, LearningArgs& a, const std::string& defaul
 
 TrainingConfig training_config(const LearningArgs& a, const std::string& default_steps) {
   TrainingConfig c;
-  c.learner.algorithm = parse_algorithm(a.algo);
-  c.learner.alpha = LearningRate::parse(a.alpha);
-  c.learner.selection = SelectionRule::parse(a.selection);
+  c.learner.algorithm = parse_option("--algo", [&] { return parse_algorithm(a.algo); });
+  c.learner.alpha = parse_option("--alpha", [&] { return LearningRate::parse(a.alpha); });
+  c.learner.selection = parse_option("--selection", [&] { return SelectionRule::parse(a.selection); });
   c.learner.q_init = a.q_init;
   c.learner.wolf_delta_win = a.wolf_delta_win;
   c.learner.wolf_delta_lose = a.wolf_delta_lose;

@@ -45,6 +45,43 @@ std::string write_temp(const std::string& file, const std::string& text) {
 
 bool one_line(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
+// Issue 10: `--selection` errors named the field 'selection' where other options said
+// '--alpha': every option's error names the option as it is typed, on one line, exit 2.
+TEST(ReliabilityCommand, OptionErrorsNameTheOptionAsTyped) {
+  struct Case {
+    std::string args, field;
+  };
+  const std::vector<Case> cases = {
+      {"train paper-1 --steps 100 --selection bogus", "--selection"},
+      {"train paper-1 --steps 100 --selection own:x", "--selection"},
+      {"train paper-1 --steps 100 --alpha bogus", "--alpha"},
+      {"train paper-1 --steps 100 --algo bogus", "--algo"},
+      {"analyze paper-1 --selection bogus", "--selection"},
+      {"sweep paper-2 --param p=0:1:1/2 --selection first:x", "--selection"},
+      {"view paper-1 --equilibrium bogus --out /dev/null", "--equilibrium"},
+      {"experiment path-length paper-1 --selection nope --out /dev/null", "--selection"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run(c.args + " 2>&1 >/dev/null", 60, false);
+    EXPECT_EQ(r.code, 2) << c.args << ": " << r.out;
+    EXPECT_EQ(r.out.rfind("nashgrid: error: field '" + c.field + "': ", 0), 0u) << c.args << ": " << r.out;
+    EXPECT_TRUE(one_line(r.out)) << c.args << ": " << r.out;
+  }
+}
+
+// Item 13: bytes of the input (an ESC sequence, a NUL) were echoed raw to the terminal in error
+// messages; they are escaped, through the command.
+TEST(ReliabilityCommand, InputBytesInErrorsAreEscaped) {
+  const std::string esc = write_temp("esc.nfg", "NFG 1 R \"x\" { \"1\" \"2\" } { 2 2 }\n1 1 0 \x1b[31mx" +
+                                                    std::string(1, '\0') + "y 0 0 1 1\n");
+  const auto r = run("solve " + esc + " 2>&1 >/dev/null", 60, false);
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("found '\\x1b[31mx\\x00y'"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find('\0'), std::string::npos) << r.out;
+  EXPECT_TRUE(one_line(r.out)) << r.out;
+}
+
 // Item 2: 30,000 nested parentheses ended in SIGSEGV.
 TEST(ReliabilityCommand, DeepExpressionIsAnError) {
   const int deep = 30000;

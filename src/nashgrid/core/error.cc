@@ -1,5 +1,7 @@
 #include "nashgrid/core/error.h"
 
+#include "nashgrid/core/text.h"
+
 namespace nashgrid {
 
 std::string format_location(const SourceLocation& where) {
@@ -20,7 +22,11 @@ static std::string compose(const SourceLocation& where, const std::string& what)
   return loc.empty() ? what : loc + ": " + what;
 }
 
+// Control bytes of the input quoted in a message (ESC, NUL, newlines) are escaped here, once:
+// a NUL used to cut what() short, and raw ESC sequences reached the terminal.
 InputError::InputError(SourceLocation where, const std::string& what)
-    : Error(compose(where, what)), where_(std::move(where)), what_only_(what) {}
+    : Error(escape_control(compose(where, what))),
+      where_(std::move(where)),
+      what_only_(escape_control(what)) {}
 
 }  // namespace nashgrid

@@ -87,7 +87,7 @@ TEST(Nfg, ErrorsNameFileLineAndWhat) {
 TEST(Nfg, EveryErrorHasLineAndColumn) {
   EXPECT_EQ(error_of("NFG 1 R \"x\n\n"), "t.nfg:1:9: unterminated string");
   EXPECT_EQ(error_of("NFG 1 R \"x\" \"a\nb\" { 2 }"),
-            "t.nfg:1:13: expected '{' opening the list of player names, found string \"a\nb\"");
+            "t.nfg:1:13: expected '{' opening the list of player names, found string \"a\\nb\"");  // escaped
   EXPECT_EQ(error_of("NFG 1 R \"x\"\n{ \"1\" } { 2 }\n{ { \"\" 1 } }\n1 2"),
             "t.nfg:4:3: outcome number 2 of profile 2 is not in 0..1");
   EXPECT_EQ(error_of("NFG 1 R \"\xc3\xa9\" { \"1\" } { x }"),

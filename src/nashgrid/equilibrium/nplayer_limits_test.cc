@@ -49,8 +49,9 @@ TEST(NplayerLimits, SupportSearchStopsAtItsDeadlineAndItsProfileBound) {
   const SupportSearchResult timed = support_search(g, opt);
   EXPECT_EQ(timed.stopped, SupportSearchResult::Stop::kTimeLimit);
   EXPECT_EQ(timed.support_profiles, 16u);
-  EXPECT_EQ(str(timed.equilibria), str({full.equilibria.begin(), full.equilibria.begin() +
-                                                                     static_cast<long>(timed.equilibria.size())}));
+  EXPECT_EQ(
+      str(timed.equilibria),
+      str({full.equilibria.begin(), full.equilibria.begin() + static_cast<long>(timed.equilibria.size())}));
 
   opt.deadline = {};
   opt.max_support_profiles = 100;

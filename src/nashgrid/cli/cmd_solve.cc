@@ -34,6 +34,7 @@ struct SolveArgs {
   std::size_t max_memory_mib = 0;
   double time_limit = 0;           // seconds per game for --method all; 0: none
   std::uint64_t max_vertices = 0;  // bases per game for --method all; 0: none
+  long max_pivots = 0;             // pivots per game for --method simpdiv; 0: its own budget
 };
 
 // One solved game, already formatted.
@@ -65,6 +66,7 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
     o.control.max_memory = a.max_memory_mib << 20;
     o.control.max_vertices = a.max_vertices;
     o.control.deadline = deadline_of(a);
+    o.max_pivots = a.max_pivots;
     SolveResult result;
     try {
       result = solve_game(g, o, file);
@@ -73,8 +75,8 @@ Outcome solve_one(const std::string& file, const SolveArgs& a) {
       // The library names its parameter; say it as the option typed here, with the game's file.
       throw InputError(SourceLocation{file, 0, 0, "--" + e.where().field}, e.what_only());
     }
-    SolveRendering r =
-        render_solution(g, o.method, result, {a.exact, a.format == "json", a.time_limit, a.max_vertices});
+    SolveRendering r = render_solution(
+        g, o.method, result, {a.exact, a.format == "json", a.time_limit, a.max_vertices, a.max_pivots});
     out.text = std::move(r.text);
     out.json = std::move(r.json);
     out.incomplete = std::move(r.incomplete);
@@ -171,14 +173,18 @@ const bool registered = register_command(60, "solve", [](CLI::App& app) {
   auto* cmd = app.add_subcommand("solve", "Equilibria of strategic-form games in Gambit's .nfg format");
   auto a = std::make_shared<SolveArgs>();
   cmd->add_option("files", a->inputs, ".nfg files or folders of them (solved in order)")->required();
-  cmd->add_option("--method", a->method,
-                  "Two players: lh (default; Lemke-Howson from --label), all (every extreme equilibrium), "
-                  "support (support enumeration), pure, minimax (zero-sum on player 1's payoffs), ce, cce "
-                  "(joint distributions over profiles, last player's action fastest), simpdiv. Three or more "
-                  "players: simpdiv (default; one equilibrium by simplicial subdivision with restarts and "
-                  "Newton on its support, verified by regret, with a certificate: exact, or an exact bound "
-                  "on every player's regret), pure (every pure equilibrium, exact), support (support search "
-                  "in floating point, every equilibrium it finds: the list may be incomplete), ce, cce")
+  cmd->add_option(
+         "--method", a->method,
+         "Two players: lh (default; Lemke-Howson from --label), all (every extreme equilibrium), "
+         "support (support enumeration: every equilibrium of a nondegenerate game; a degenerate one gets a "
+         "note that the list may be incomplete), pure, minimax (zero-sum on player 1's payoffs), ce, cce "
+         "(joint distributions over profiles, last player's action fastest), simpdiv. Three or more "
+         "players: simpdiv (default; one equilibrium by simplicial subdivision with restarts and "
+         "Newton on its support, verified by regret, with a certificate: exact, or an exact bound "
+         "on every player's regret), pure (every pure equilibrium, exact), support (support search "
+         "in floating point, every equilibrium it finds: the list may be incomplete; --time-limit bounds "
+         "it), "
+         "ce, cce")
       ->check(CLI::IsMember(solve_method_names()));
   cmd->add_option("--label", a->label,
                   "Lemke-Howson's dropped label: 0..m-1 row actions, m..m+n-1 column actions");
@@ -192,13 +198,17 @@ const bool registered = register_command(60, "solve", [](CLI::App& app) {
                   "MiB that --method all may hold per game (0: no limit); games of 11 or more actions per "
                   "player are enumerated by reverse search, whose memory does not grow with the vertices");
   cmd->add_option("--time-limit", a->time_limit,
-                  "seconds --method all (and support on two players) may take per game (0: no limit); when "
-                  "it is reached, the equilibria found so far are printed, marked incomplete, and the exit "
-                  "code is 4")
+                  "seconds --method all, support or simpdiv may take per game (0: no limit); when it is "
+                  "reached, the equilibria found so far are printed (simpdiv: none), marked incomplete, and "
+                  "the exit code is 4")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-vertices", a->max_vertices,
                   "bases (vertices of the best-response polytope, with degenerate ones counted per basis) "
                   "--method all may visit per game (0: no limit); when reached, as --time-limit");
+  cmd->add_option("--max-pivots", a->max_pivots,
+                  "pivots --method simpdiv may make per game over all its restarts (0: its own budget of "
+                  "2,000,000); when reached before an equilibrium, as --time-limit")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([a] { run(*a); });
 });
 

@@ -4,7 +4,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +14,7 @@
 #include <string>
 
 #include "nashgrid/cli/test_command.h"
+#include "nashgrid/core/random.h"
 
 namespace {
 
@@ -80,6 +83,97 @@ TEST(ReliabilityCommand, InputBytesInErrorsAreEscaped) {
   EXPECT_EQ(r.out.find('\x1b'), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find('\0'), std::string::npos) << r.out;
   EXPECT_TRUE(one_line(r.out)) << r.out;
+}
+
+// Issue 10: support enumeration on a degenerate two-player game can miss equilibria; it now
+// says so. The game, checked by hand: the column player is indifferent everywhere, the row
+// player plays matching; (T, (1/2, 1/2)) and (B, (1/2, 1/2)) are extreme equilibria that support
+// enumeration (supports of equal sizes) does not find. A nondegenerate game gets no such line.
+TEST(ReliabilityCommand, SupportOnADegenerateGameSaysTheListMayBeIncomplete) {
+  const std::string degenerate =
+      write_temp("degenerate.nfg", "NFG 1 R \"d\" { \"1\" \"2\" } { 2 2 }\n1 2 0 1 0 2 1 1\n");
+  const auto all = run("solve " + degenerate + " --method all --exact 2>/dev/null", 60, false);
+  EXPECT_EQ(all.out, "NE,1,0,1,0\nNE,1,0,1/2,1/2\nNE,0,1,1/2,1/2\nNE,0,1,0,1\n");
+  const auto r = run("solve " + degenerate + " --method support --exact", 60);
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("NE,1,0,1,0\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("NE,0,1,0,1\n"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("1/2"), std::string::npos) << r.out;  // the two it misses
+  EXPECT_NE(r.out.find("# may be incomplete: the game is degenerate"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("nashgrid: note: " + degenerate + ": the game is degenerate"), std::string::npos)
+      << r.out;
+  const auto j = run("solve " + degenerate + " --method support --format json 2>/dev/null", 60, false);
+  const auto json = nlohmann::json::parse(j.out);
+  EXPECT_EQ(json["degenerate"], true) << j.out;
+  EXPECT_EQ(json["may_be_incomplete"], true) << j.out;
+  EXPECT_EQ(json["equilibria"].size(), 2u) << j.out;
+  // Battle of the sexes is nondegenerate: its three equilibria and nothing more, no note.
+  const std::string bos = std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/battle_of_the_sexes.nfg";
+  const auto clean = run("solve " + bos + " --method support --exact", 60);
+  EXPECT_EQ(clean.code, 0) << clean.out;
+  EXPECT_EQ(clean.out.find("incomplete"), std::string::npos) << clean.out;
+  EXPECT_EQ(std::count(clean.out.begin(), clean.out.end(), '\n'), 3) << clean.out;
+}
+
+// Issue 10: `solve --method simpdiv` and the n-player support search had no bound; they take
+// --time-limit (and simpdiv --max-pivots) and stop like `all`: exit 4, a line saying what stopped
+// them, JSON "complete": false and "stopped_by"; a bound not reached changes nothing.
+TEST(ReliabilityCommand, NplayerMethodsStopAtTheirBounds) {
+  const std::string three = std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/three_player_irrational.nfg";
+  const auto whole = run("solve " + three + " --method simpdiv --format json 2>/dev/null", 60, false);
+  ASSERT_EQ(whole.code, 0) << whole.out;
+  const long pivots = nlohmann::json::parse(whole.out)["pivots"].get<long>();
+  ASSERT_GT(pivots, 10);
+  const auto same = run("solve " + three + " --method simpdiv --time-limit 1000 2>/dev/null", 60, false);
+  EXPECT_EQ(same.code, 0);
+  EXPECT_EQ(same.out, run("solve " + three + " --method simpdiv 2>/dev/null", 60, false).out);
+  const auto cut = run("solve " + three + " --method simpdiv --max-pivots 10", 60);
+  EXPECT_EQ(cut.code, 4) << cut.out;
+  EXPECT_NE(cut.out.find("# incomplete: stopped by --max-pivots 10 after 10 pivots (1 runs of the homotopy); "
+                         "no equilibrium found (no run ended)"),
+            std::string::npos)
+      << cut.out;
+  EXPECT_NE(cut.out.find("no equilibrium found"), std::string::npos) << cut.out;
+  EXPECT_EQ(cut.out.find("NE,"), std::string::npos) << cut.out;
+  const auto cutj =
+      run("solve " + three + " --method simpdiv --max-pivots 10 --format json 2>/dev/null", 60, false);
+  EXPECT_EQ(cutj.code, 4);
+  const auto cj = nlohmann::json::parse(cutj.out);
+  EXPECT_EQ(cj["complete"], false);
+  EXPECT_EQ(cj["stopped_by"], "--max-pivots");
+  EXPECT_EQ(cj["equilibria"].size(), 0u);
+
+  // A 6x6x6 game whose mixed equilibrium simplicial subdivision does not reach within its
+  // budget: --time-limit ends it in time.
+  const std::string hard =
+      std::string(NASHGRID_SOURCE_DIR) + "/tests/data/nfg/nplayer_6x6x6_mixed_failure.nfg";
+  const auto start = std::chrono::steady_clock::now();
+  const auto timed = run("solve " + hard + " --method simpdiv --time-limit 0.3", 60);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (timed.code == 4) {
+    EXPECT_NE(timed.out.find("# incomplete: stopped by --time-limit 0.3 after "), std::string::npos)
+        << timed.out;
+  } else {
+    EXPECT_EQ(timed.code, 0) << timed.out;  // solved within the time (a faster solver)
+  }
+  EXPECT_LT(seconds, 20);
+
+  // The support search on three players, 5 actions each (31^3 support profiles).
+  std::string nfg = "NFG 1 R \"r\" { \"1\" \"2\" \"3\" } { 5 5 5 }\n";
+  nashgrid::Rng rng(7);
+  for (int k = 0; k < 125 * 3; ++k) nfg += std::to_string(rng.uniform_int(100)) + " ";
+  const std::string big = write_temp("five.nfg", nfg + "\n");
+  const auto sup =
+      run("solve " + big + " --method support --time-limit 0.05 --format json 2>/dev/null", 120, false);
+  EXPECT_EQ(sup.code, 4) << sup.out;
+  const auto sj = nlohmann::json::parse(sup.out);
+  EXPECT_EQ(sj["complete"], false);
+  EXPECT_EQ(sj["stopped_by"], "--time-limit");
+  EXPECT_LT(sj["support_profiles_checked"].get<long>(), 29791);
+  const auto supt = run("solve " + big + " --method support --time-limit 0.05", 120);
+  EXPECT_NE(supt.out.find("# incomplete: stopped by --time-limit 0.05 after "), std::string::npos)
+      << supt.out;
+  EXPECT_NE(supt.out.find(" support profiles; the "), std::string::npos) << supt.out;
 }
 
 // Item 2: 30,000 nested parentheses ended in SIGSEGV.

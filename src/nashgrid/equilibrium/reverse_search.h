@@ -43,7 +43,9 @@ struct EnumerationControl {
 // the extreme equilibria found until then (each one exact and verified, in the promised order,
 // but not all of them).
 struct EnumerationStopped : Error {
-  enum Reason { kKeepGoing, kMaxVertices, kTimeLimit };
+  // kMaxPivots and kSupportProfileLimit: the bounds of simpdiv and of the n-player support search
+  // (solve_methods.h), which end the same way.
+  enum Reason { kKeepGoing, kMaxVertices, kTimeLimit, kMaxPivots, kSupportProfileLimit };
   EnumerationStopped(const std::string& what, Reason why, std::uint64_t bases_visited)
       : Error(what), reason(why), bases(bases_visited) {}
   Reason reason;

@@ -100,11 +100,23 @@ void enumerate_bounded(Enumerate&& enumerate, SolveResult& r) {
   }
 }
 
-void solve_simplicial(const NormalFormGame<Rational>& g, const NormalFormGame<double>& gd, SolveResult& r) {
+void solve_simplicial(const NormalFormGame<Rational>& g, const NormalFormGame<double>& gd,
+                      const SolveOptions& o, SolveResult& r) {
   NplayerSolver solver;
   NplayerOptions opt;
   opt.mixed_only = true;
+  opt.deadline = o.control.deadline;
+  if (o.max_pivots > 0) opt.max_total_pivots = o.max_pivots;
   const NplayerResult found = solver.solve(gd, opt);
+  r.bounded = has_deadline(o.control) || o.max_pivots > 0;
+  r.restarts = found.restarts;
+  r.pivots = found.pivots;
+  if (!found.found && (found.out_of_time || (o.max_pivots > 0 && found.pivots >= o.max_pivots))) {
+    r.stopped = found.out_of_time ? EnumerationStopped::kTimeLimit : EnumerationStopped::kMaxPivots;
+    r.steps = static_cast<std::uint64_t>(found.pivots);
+    r.smallest_regret = found.max_regret;
+    return;
+  }
   if (!found.found) {
     char regret[32];
     std::snprintf(regret, sizeof regret, "%.3g", found.max_regret);
@@ -115,8 +127,6 @@ void solve_simplicial(const NormalFormGame<Rational>& g, const NormalFormGame<do
   r.certificate = certify(g, found.strategies);
   r.exact = {Equilibrium<Rational>{r.certificate->profile, expected_payoffs(g, r.certificate->profile)}};
   r.floating = {Equilibrium<double>{found.strategies, found.payoffs}};
-  r.restarts = found.restarts;
-  r.pivots = found.pivots;
 }
 
 }  // namespace
@@ -136,18 +146,38 @@ SolveResult solve_game(const NormalFormGame<Rational>& g, const SolveOptions& o,
     case SolveMethod::kSupport:
       if (g.num_players() == 2) {
         r.bounded = has_deadline(o.control);
-        enumerate_bounded([&] { return support_enumeration(to_bimatrix(g), o.control.deadline); }, r);
+        const auto b = to_bimatrix(g);
+        enumerate_bounded([&] { return support_enumeration(b, o.control.deadline); }, r);
+        // Complete only on nondegenerate games: say which this one is, within the same deadline.
+        if (!r.stopped && b.rows + b.cols <= 64) {
+          EnumerationControl check;
+          check.deadline = o.control.deadline;
+          try {
+            r.degenerate = is_degenerate(b, check);
+          } catch (const EnumerationStopped&) {
+            // not checked within the time limit: left unset
+          }
+        }
       } else {
         SupportSearchOptions opt;
         opt.max_equilibria = 0;
-        r.floating = support_search_equilibria(gd, opt);
+        opt.deadline = o.control.deadline;
+        r.bounded = has_deadline(o.control);
+        SupportSearchResult found = support_search(gd, opt);
+        r.floating = std::move(found.equilibria);
+        if (found.stopped != SupportSearchResult::Stop::kNone) {
+          r.stopped = found.stopped == SupportSearchResult::Stop::kTimeLimit
+                          ? EnumerationStopped::kTimeLimit
+                          : EnumerationStopped::kSupportProfileLimit;
+          r.steps = found.support_profiles;
+        }
         // The search solves each support's polynomial system numerically from a few starts:
         // it can miss equilibria (Gambit's 2x2x2.nfg has 9; it finds 8).
         r.may_be_incomplete = true;
       }
       break;
     case SolveMethod::kSimplicial:
-      solve_simplicial(g, gd, r);
+      solve_simplicial(g, gd, o, r);
       break;
     case SolveMethod::kPure: {
       PureEquilibriumMarks marks;

@@ -55,8 +55,9 @@ struct SolveOptions {
   bool exact = false;  // exact results asked for: refused by the floating-point-only methods
   int label = 0;       // lh's dropped label
   CeObjective objective = CeObjective::kUtilitarian;  // ce, cce (player 1's for libertarian)
-  // all: memory, vertices, deadline, keep_going; support on two players: the deadline.
+  // all: memory, vertices, deadline, keep_going; support and simpdiv: the deadline.
   EnumerationControl control;
+  long max_pivots = 0;  // simpdiv: pivots over all its restarts (0: the solver's own budget)
 };
 
 struct SolveResult {
@@ -74,17 +75,26 @@ struct SolveResult {
   std::optional<NplayerCertificate> certificate;      // simpdiv: what is exactly true
   int restarts = 0;                                   // simpdiv
   long pivots = 0;                                    // simpdiv
+  double smallest_regret = 0;                         // simpdiv stopped by a bound: of its best profile
   bool bounded = false;                               // a bound of `control` applied to the method
   std::optional<EnumerationStopped::Reason> stopped;  // the bound that ended the list early
-  std::uint64_t steps = 0;         // bases (all) or pairs of supports (support) visited when stopped
+  // What the method went through when stopped: bases (all), pairs of supports (support, two
+  // players), support profiles (support, more players), pivots (simpdiv).
+  std::uint64_t steps = 0;
   bool may_be_incomplete = false;  // support search for more than two players
+  // support on two players: whether the game is degenerate (reverse_search.h is_degenerate),
+  // in which case support enumeration can miss equilibria; unset when not checked (the list was
+  // cut short, the check ran out of --time-limit, or the game has more than 64 actions).
+  std::optional<bool> degenerate;
 };
 
 // Checks the options against the game (InputError with the field "method", "label" or
 // "exact" and no file: callers name the option as their users write it) and solves.
 // `file` names the game in the error for payoffs beyond the range of doubles. A bound of
 // `options.control` that stops an enumeration is not an error: the partial list comes back
-// with `stopped` set. SolverError when simpdiv finds no profile within its tolerance.
+// with `stopped` set (also simpdiv, stopped by the deadline or max_pivots before a profile
+// verified: no equilibrium then). SolverError when simpdiv finds no profile within its tolerance
+// and its own budget.
 SolveResult solve_game(const NormalFormGame<Rational>& game, const SolveOptions& options,
                        const std::string& file = "");
 

@@ -116,21 +116,53 @@ void add_certificate(const NplayerCertificate& c, bool exact_output, SolveRender
 }
 
 // With a bound given, JSON says whether the list is complete; a list cut short by one says so
-// in every format. `what` names what the enumeration counts.
-void mark_bounded(const SolveResult& r, const SolveRenderOptions& how, const char* what,
-                  SolveRendering& out) {
+// in every format. `what` names what the method counts, `key` its JSON name; `found` is the
+// number of equilibria found (simpdiv, which looks for one, says it found none instead).
+void mark_bounded(const SolveResult& r, const SolveRenderOptions& how, const char* what, const char* key,
+                  std::size_t found, SolveRendering& out) {
   if (r.bounded) out.json["complete"] = !r.stopped.has_value();
   if (!r.stopped) return;
-  const bool by_time = *r.stopped == EnumerationStopped::kTimeLimit;
-  const std::string stopped_by = by_time ? "--time-limit" : "--max-vertices";
-  const std::string bound = by_time ? fmt::format("--time-limit {}", how.time_limit)
-                                    : fmt::format("--max-vertices {}", how.max_vertices);
-  out.incomplete =
-      fmt::format("incomplete: stopped by {} after {} {}; the {} equilibria found are only part of the list",
-                  bound, r.steps, what, r.exact.size());
+  std::string stopped_by, bound;
+  switch (*r.stopped) {
+    case EnumerationStopped::kTimeLimit:
+      stopped_by = "--time-limit";
+      bound = fmt::format("--time-limit {}", how.time_limit);
+      break;
+    case EnumerationStopped::kMaxPivots:
+      stopped_by = "--max-pivots";
+      bound = fmt::format("--max-pivots {}", how.max_pivots);
+      break;
+    case EnumerationStopped::kSupportProfileLimit:
+      stopped_by = "support-profile-limit";
+      bound = "the search's limit of support profiles";
+      break;
+    default:
+      stopped_by = "--max-vertices";
+      bound = fmt::format("--max-vertices {}", how.max_vertices);
+  }
+  std::string tail = fmt::format("; the {} equilibria found are only part of the list", found);
+  if (std::string(key) == "pivots")
+    tail = fmt::format(" ({} runs of the homotopy); no equilibrium found", r.restarts) +
+           (std::isfinite(r.smallest_regret)
+                ? fmt::format(" (the best profile's largest regret is {:.3g})", r.smallest_regret)
+                : std::string(" (no run ended)"));
+  out.incomplete = fmt::format("incomplete: stopped by {} after {} {}{}", bound, r.steps, what, tail);
   out.text += "# " + out.incomplete + "\n";
   out.json["stopped_by"] = stopped_by;
-  out.json[std::string(what) == "bases" ? "bases_visited" : "support_pairs_checked"] = r.steps;
+  out.json[key] = r.steps;
+}
+
+// Support enumeration finds every equilibrium of a nondegenerate game only.
+void mark_degenerate(const SolveResult& r, SolveRendering& out) {
+  if (!r.degenerate.value_or(false)) return;
+  const std::string why =
+      "the game is degenerate (a strategy has more pure best responses than it plays actions), and "
+      "support enumeration finds only equilibria whose two supports have the same size and determine "
+      "them: the list may be incomplete (--method all lists every extreme equilibrium)";
+  out.text += "# may be incomplete: " + why + "\n";
+  out.json["degenerate"] = true;
+  out.json["may_be_incomplete"] = true;
+  out.notes.push_back(why);
 }
 
 void add_distribution(SolveMethod method, const SolveResult& r, SolveRendering& out) {
@@ -156,14 +188,16 @@ SolveRendering render_solution(const NormalFormGame<Rational>& g, SolveMethod me
       break;
     case SolveMethod::kAllExtreme:
       add_exact_or_rounded(r.exact, how.exact, out);
-      mark_bounded(r, how, "bases", out);
+      mark_bounded(r, how, "bases", "bases_visited", r.exact.size(), out);
       break;
     case SolveMethod::kSupport:
       if (g.num_players() == 2) {
         add_exact_or_rounded(r.exact, how.exact, out);
-        mark_bounded(r, how, "pairs of supports", out);
+        mark_bounded(r, how, "pairs of supports", "support_pairs_checked", r.exact.size(), out);
+        mark_degenerate(r, out);
       } else {
         add_profiles(r.floating, out);
+        mark_bounded(r, how, "support profiles", "support_profiles_checked", r.floating.size(), out);
       }
       break;
     case SolveMethod::kSimplicial:
@@ -171,9 +205,10 @@ SolveRendering render_solution(const NormalFormGame<Rational>& g, SolveMethod me
         add_profiles(r.exact, out);
       else
         add_profiles(r.floating, out);
-      add_certificate(*r.certificate, how.exact, out);
+      if (r.certificate) add_certificate(*r.certificate, how.exact, out);
       out.json["restarts"] = r.restarts;
       out.json["pivots"] = r.pivots;
+      mark_bounded(r, how, "pivots", "pivots", r.exact.size(), out);
       break;
     case SolveMethod::kPure:
       add_pure_profiles(g, r.pure_profiles, how, out);

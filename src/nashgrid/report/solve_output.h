@@ -2,8 +2,9 @@
 // Gambit's "NE,p1,p2,..." lines (and "CE,..." / "CCE,..." for distributions) or a JSON object
 // with "equilibria" (each "strategies" and "payoffs") or "distributions", and, where the method
 // gives them, "certificate", "value", "restarts", "pivots"; an enumeration bounded by
-// --time-limit / --max-vertices adds "complete" (and "stopped_by" with the count visited when
-// a bound cut it short).
+// --time-limit / --max-vertices / --max-pivots adds "complete" (and "stopped_by" with the count
+// visited when a bound cut it short); support on a degenerate two-player game adds
+// "degenerate": true and "may_be_incomplete": true (and a "# may be incomplete" line).
 #pragma once
 
 #include <cstdint>
@@ -22,6 +23,7 @@ struct SolveRenderOptions {
   bool json = false;      // build the JSON object (the text is always built)
   double time_limit = 0;  // the bounds as given, for the incompleteness message
   std::uint64_t max_vertices = 0;
+  long max_pivots = 0;
 };
 
 struct SolveRendering {

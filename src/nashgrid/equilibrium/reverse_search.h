@@ -43,7 +43,9 @@ struct EnumerationControl {
 // the extreme equilibria found until then (each one exact and verified, in the promised order,
 // but not all of them).
 struct EnumerationStopped : Error {
-  enum Reason { kKeepGoing, kMaxVertices, kTimeLimit };
+  // kMaxPivots and kSupportProfileLimit: the bounds of simpdiv and of the n-player support search
+  // (solve_methods.h), which end the same way.
+  enum Reason { kKeepGoing, kMaxVertices, kTimeLimit, kMaxPivots, kSupportProfileLimit };
   EnumerationStopped(const std::string& what, Reason why, std::uint64_t bases_visited)
       : Error(what), reason(why), bases(bases_visited) {}
   Reason reason;
@@ -60,6 +62,17 @@ struct ResourceLimitError : Error {
 // order of (x, y)). Throws Error when rows + cols > 64.
 std::vector<Equilibrium<Rational>> extreme_equilibria_reverse_search(const Bimatrix<Rational>& game,
                                                                      const EnumerationControl& control = {});
+
+// Whether the game is degenerate (von Stengel 2007, "Equilibrium computation for two-player
+// games in strategic and extensive form", Def. 3.2): some mixed strategy with a support of k
+// actions has more than k pure best responses. Then support enumeration can miss equilibria
+// (unequal supports, components). Exact: a mixed strategy x != 0 of P = {x >= 0, B^T x <= 1}
+// (and y of Q) has as tight inequalities its zeros and its best responses, and a face of points
+// with more than m labels has a vertex with them, so the game is degenerate exactly when a
+// vertex of P or Q has more than m (n) tight inequalities; both polytopes are walked by reverse
+// search, which stops at the first such vertex. The control bounds the walk (bases counted
+// over both; EnumerationStopped). Throws Error when rows + cols > 64.
+bool is_degenerate(const Bimatrix<Rational>& game, const EnumerationControl& control = {});
 
 // Counts of the last reverse search on this thread (for benchmarks and tests).
 struct ReverseSearchStats {

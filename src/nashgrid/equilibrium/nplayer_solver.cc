@@ -119,7 +119,8 @@ NplayerResult NplayerSolver::solve(const NormalFormGame<double>& game, const Npl
       break;
     }
     if (!path.ended) {
-      if (!small_tried) {
+      // A run that spent its own budget, not the whole one (--max-pivots is a bound to keep).
+      if (!small_tried && budget > 0) {
         small_tried = true;
         if (small_supports()) return res;
       }

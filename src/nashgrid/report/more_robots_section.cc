@@ -12,6 +12,7 @@
 
 #include "nashgrid/analysis/best_response.h"
 #include "nashgrid/analysis/certificate.h"
+#include "nashgrid/analysis/equilibrium_search.h"
 #include "nashgrid/analysis/nash_value_iteration.h"
 #include "nashgrid/analysis/stage_table.h"
 #include "nashgrid/core/error.h"
@@ -33,18 +34,36 @@ struct Solved {
   StochasticGame game;
   NashValueIterationResult vi;
   Certificate certificate;
+  std::string rule;      // the selection rule analyzed
+  std::string fallback;  // when first:0 reached no fixed point: what was tried instead
   double seconds = 0;
   explicit Solved(Scenario s)
       : scenario(std::move(s)), game(compile(scenario)), vi(game), certificate(game) {}
 };
 
+// As `nashgrid analyze` without --selection: first:0, and when it reaches no fixed point
+// (room-4: its selected stage equilibria cycle) the next rules, a few on big games, until one
+// ends with a certificate.
 std::unique_ptr<Solved> solve(const std::string& name, std::ostream& log) {
   log << "reproduce: solving " << name << " exactly\n";
   auto t0 = std::chrono::steady_clock::now();
   auto s = std::make_unique<Solved>(load_scenario(name));
-  s->vi = nash_value_iteration(s->game, NashValueIterationOptions{});
-  if (!s->vi.converged) throw SolverError(name + ": " + s->vi.describe(s->game));
-  s->certificate = certify(s->game, s->vi.policy);
+  AnalyzedRuleOptions ao;
+  ao.fallback = true;
+  const bool big = s->game.num_states() > kDefaultSearchStates;
+  ao.limit = big ? kBigGameFallbackRules : 0;
+  ao.limit_reason = "on a game of more than " + std::to_string(kDefaultSearchStates) + " states";
+  ao.before_rule = [&](const SelectionRule& r) {
+    log << "reproduce: " << name << " under " << r.name() << "\n";
+  };
+  AnalyzedRule ar = analyze_rule(s->game, SelectionRule{}, NashValueIterationOptions{}, ao);
+  RuleRun& run = ar.chosen();
+  if (!run.vi.converged) throw SolverError(name + ": " + run.vi.describe(s->game));
+  s->rule = run.rule.name();
+  if (ar.analyzed > 0)
+    s->fallback = ar.runs[0].rule.name() + " reached no fixed point; " + s->rule + " is analyzed";
+  s->vi = std::move(run.vi);
+  s->certificate = std::move(*run.certificate);
   s->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return s;
 }
@@ -268,9 +287,10 @@ void write_more_robots_section(ReproductionContext& ctx) {
     numbers[more] = entry;
   }
 
-  // room-4: its exact analysis (28,016 states, up to 625 joint actions each, about 50 s) and
-  // its learning run in the full report only (NashConv over the whole game alone takes about
-  // half a minute); the quick run states its size.
+  // room-4: its exact analysis (28,016 states, up to 625 joint actions each; first:0 cycles and
+  // welfare is certified) and its learning run (2 M steps of Independent-Q, then NashConv over
+  // the whole game) in the full report only; the quick run states its size. The whole section
+  // in full took 36 s CPU (58 s wall at load 5) on 2026-12-22.
   {
     StochasticGame g = compile(load_scenario("room-4"));
     json entry;
@@ -295,7 +315,10 @@ void write_more_robots_section(ReproductionContext& ctx) {
                               {f.text},
                               {r4->certificate.summary(r4->game), r4->certificate.certified()}});
         entry["exact"] = solved_json(*r4, f);
-        text += "It is solved exactly above. ";
+        entry["exact"]["rule"] = r4->rule;
+        if (!r4->fallback.empty()) entry["exact"]["fallback"] = r4->fallback;
+        text += "It is solved exactly above" +
+                (r4->fallback.empty() ? std::string() : " (" + r4->fallback + ")") + ". ";
       } catch (const Error& e) {
         text += "Its exact analysis did not end here (" + std::string(e.what()) + "). ";
         entry["exact_error"] = e.what();

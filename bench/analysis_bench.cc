@@ -151,7 +151,7 @@ void BM_ExactCertificateOpenGrid(benchmark::State& state) {
   for (auto _ : state) {
     Certificate c = certify(g, r.policy);
     exact = c.status == Certificate::Status::kExact;
-    benchmark::DoNotOptimize(c.values.data());
+    benchmark::DoNotOptimize(c.values.num_distinct());
   }
   state.counters["exact"] = exact ? 1 : 0;
   state.counters["peak_rss_MiB"] = peak_rss_mib();

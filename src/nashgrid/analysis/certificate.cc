@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <unordered_map>
 
 #include "nashgrid/analysis/algebraic_values.h"
 #include "nashgrid/analysis/exact_linear.h"
@@ -13,8 +14,11 @@
 
 namespace nashgrid {
 
-std::vector<Rational> deviation_gains(const StochasticGame& game, const ExactPolicy& policy,
-                                      const std::vector<Rational>& values, StateId s, int player) {
+namespace {
+
+template <class Values>
+std::vector<Rational> deviation_gains_of(const StochasticGame& game, const ExactPolicy& policy,
+                                         const Values& values, StateId s, int player) {
   const int n = game.num_players();
   auto q = state_q_exact(game, s, values);
   std::vector<Rational> by_action(game.num_actions(s, player));
@@ -26,6 +30,18 @@ std::vector<Rational> deviation_gains(const StochasticGame& game, const ExactPol
   }
   for (auto& x : by_action) x -= values[static_cast<std::size_t>(s) * n + player];
   return by_action;
+}
+
+}  // namespace
+
+std::vector<Rational> deviation_gains(const StochasticGame& game, const ExactPolicy& policy,
+                                      const std::vector<Rational>& values, StateId s, int player) {
+  return deviation_gains_of(game, policy, values, s, player);
+}
+
+std::vector<Rational> deviation_gains(const StochasticGame& game, const ExactPolicy& policy,
+                                      const ExactValues& values, StateId s, int player) {
+  return deviation_gains_of(game, policy, values, s, player);
 }
 
 namespace {
@@ -80,9 +96,8 @@ struct GainWorkspace {
   std::vector<char> needed, weight_one;
   Rational term;
 
-  // discounted[s * n + p] = beta * values[s * n + p], formed once for all states.
-  void state_gains(const StochasticGame& game, const ExactPolicy& policy, const std::vector<Rational>& values,
-                   const std::vector<Rational>& discounted, StateId s) {
+  void state_gains(const StochasticGame& game, const ExactPolicy& policy, const ExactValues& values,
+                   StateId s) {
     const int n = game.num_players();
     by_action.resize(n);
     weight.resize(n);
@@ -129,7 +144,7 @@ struct GainWorkspace {
         const bool certain = is_one(k.prob_exact);
         for (int p = 0; p < n; ++p) {
           if (!needed[p]) continue;
-          term = discounted[static_cast<std::size_t>(t.next) * n + p];
+          term = game.discount_exact() * values[static_cast<std::size_t>(t.next) * n + p];
           term += k.reward_exact[p];
           if (!certain) term *= k.prob_exact;
           q[p] += term;
@@ -147,6 +162,78 @@ struct GainWorkspace {
     }
     for (int p = 0; p < n; ++p)
       for (auto& x : by_action[p]) x -= values[static_cast<std::size_t>(s) * n + p];
+  }
+};
+
+// The one-shot deviation gains of a state where every player is pure: player p's deviation
+// to a weighs the one joint action with the others' played actions, whose Q is, for a certain
+// outcome (kind k, next t), r_k^p + beta v^p(t): computed once per distinct (kind, player,
+// v(t)) and compared once per distinct (that Q, v^p(s)), so a grid game's million states cost
+// lookups, not rational arithmetic. Gains are formed exactly only where they can be the
+// worst one so far.
+struct PureGains {
+  std::unordered_map<std::uint64_t, std::uint32_t> q_index;  // BackupMemo::key -> into q
+  std::vector<Rational> q;
+  std::unordered_map<std::uint64_t, int> sign;  // (q index, id of v^p(s)) -> sgn(Q - v^p(s))
+  std::vector<int> local;
+  Rational general_q, term, gain;
+
+  template <class Offer>
+  void state_gains(const StochasticGame& game, const ExactValues& values, StateId s, int pure_joint,
+                   char& state_ok, Offer&& offer, bool& best_nonnegative) {
+    const int n = game.num_players();
+    local.resize(n);
+    for (int p = n, rest = pure_joint; p-- > 0;) {
+      local[p] = rest % game.num_actions(s, p);
+      rest /= game.num_actions(s, p);
+    }
+    for (int p = 0; p < n; ++p) {
+      const std::size_t at = static_cast<std::size_t>(s) * n + p;
+      const ExactValues::Id own_value = values.id(at);
+      const int played = local[p];
+      for (int a = 0; a < game.num_actions(s, p); ++a) {
+        local[p] = a;
+        int joint = 0;
+        for (int o = 0; o < n; ++o) joint = joint * game.num_actions(s, o) + local[o];
+        const auto ts = game.transitions(s, joint);
+        const Rational* qa = nullptr;
+        int sg = 0;
+        if (ts.size() == 1 && is_one(game.outcome_kind(ts[0].kind).prob_exact)) {
+          const ExactValues::Id next =
+              game.is_terminal(ts[0].next) ? 0 : values.id(static_cast<std::size_t>(ts[0].next) * n + p);
+          const std::uint64_t key = BackupMemo::key(ts[0].kind, p, next, n);
+          auto it = q_index.find(key);
+          if (it == q_index.end()) {
+            term = game.discount_exact() * values.value(next);
+            term += game.outcome_kind(ts[0].kind).reward_exact[p];
+            it = q_index.emplace(key, static_cast<std::uint32_t>(q.size())).first;
+            q.push_back(term);
+          }
+          qa = &q[it->second];
+          const std::uint64_t pair = static_cast<std::uint64_t>(it->second) << 32 | own_value;
+          auto sit = sign.find(pair);
+          if (sit == sign.end()) sit = sign.emplace(pair, cmp(*qa, values.value(own_value))).first;
+          sg = sit->second;
+        } else {
+          general_q = 0;
+          for (const Transition& t : ts) {
+            const OutcomeKind& k = game.outcome_kind(t.kind);
+            term = game.discount_exact() * values[static_cast<std::size_t>(t.next) * n + p];
+            term += k.reward_exact[p];
+            if (!is_one(k.prob_exact)) term *= k.prob_exact;
+            general_q += term;
+          }
+          qa = &general_q;
+          sg = cmp(general_q, values.value(own_value));
+        }
+        if (sg > 0) state_ok = 0;
+        // A gain <= 0 cannot be a new worst once the worst so far is >= 0 (ties keep the first).
+        if (sg <= 0 && best_nonnegative) continue;
+        gain = *qa - values.value(own_value);
+        offer(gain, s, p, a);
+      }
+      local[p] = played;
+    }
   }
 };
 
@@ -170,24 +257,27 @@ Certificate certify_exact(const StochasticGame& game, ExactPolicy&& policy_in, i
   std::vector<WorstGain> worst(chunks);
   ThreadPool pool(S - first >= 4 * kChunk ? (threads > 0 ? threads : default_thread_count()) : 1);
   std::vector<GainWorkspace> ws(pool.size());
-  // Every successor value enters the checks multiplied by the discount: once per state and
-  // player here instead of once per deviation that reaches it.
-  std::vector<Rational> discounted(c.values.size());
-  {
-    const Rational& beta = game.discount_exact();
-    const std::size_t N = c.values.size();
-    pool.run((N + kChunk - 1) / kChunk, 1, [&](std::size_t lo, std::size_t hi, int) {
-      for (std::size_t i = lo * kChunk; i < std::min(N, hi * kChunk); ++i) discounted[i] = beta * c.values[i];
-    });
-  }
+  std::vector<PureGains> pure_ws(pool.size());
   // One chunk of states per task, so the task index names the chunk whoever runs it.
   pool.run(chunks, 1, [&](std::size_t lo, std::size_t hi, int w) {
     for (std::size_t chunk = lo; chunk < hi; ++chunk) {
       WorstGain& best = worst[chunk];
+      auto offer = [&](const Rational& g, StateId s, int p, int a) { best.offer(g, s, p, a); };
       for (std::size_t i = first + chunk * kChunk; i < std::min(S, first + (chunk + 1) * kChunk); ++i) {
         const auto s = static_cast<StateId>(i);
         if (game.is_terminal(s)) continue;
-        ws[w].state_gains(game, policy, c.values, discounted, s);
+        if (const int pure = pure_joint_action(game, policy, s); pure >= 0) {
+          bool best_nonnegative = best.any && sgn(best.gain) >= 0;
+          pure_ws[w].state_gains(
+              game, c.values, s, pure, c.state_ok[s],
+              [&](const Rational& g, StateId st, int p, int a) {
+                offer(g, st, p, a);
+                best_nonnegative = sgn(best.gain) >= 0;
+              },
+              best_nonnegative);
+          continue;
+        }
+        ws[w].state_gains(game, policy, c.values, s);
         for (int p = 0; p < game.num_players(); ++p) {
           const auto& gains = ws[w].by_action[p];
           for (int a = 0; a < static_cast<int>(gains.size()); ++a) {
@@ -305,7 +395,9 @@ Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, 
       Certificate c(rationalize(game, policy, tolerance));
       c.status = Certificate::Status::kUnchecked;
       c.unchecked_reason = e.what();
-      for (double v : evaluate_policy(game, policy)) c.values.push_back(rational_from_double(v));
+      std::vector<Rational> values;
+      for (double v : evaluate_policy(game, policy)) values.push_back(rational_from_double(v));
+      c.values = ExactValues(values);
       c.state_ok.assign(game.num_states(), 0);
       return c;
     }
@@ -317,7 +409,7 @@ Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, 
     // Rounds of exact refinement; each is a step of the fixed-support fixed-point map, which
     // ends at once when the fixed point is rational with small denominators. The rounds are
     // few because the denominators of an irrational fixed point grow with each one.
-    std::vector<Rational> values = best.values;
+    std::vector<Rational> values = best.values.to_vector();
     for (int round = 0; round < 4; ++round) {
       if (!refine(game, exact, values)) break;
       // Refinement repairs rounding, not a wrong profile: it may not move far from the input.
@@ -330,7 +422,7 @@ Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, 
       if (moved > 1e-6) break;
       Certificate c = certify_exact(game, exact, threads);
       if (c.status == Certificate::Status::kExact) return c;
-      values = c.values;
+      values = c.values.to_vector();
       if (c.max_gain < best.max_gain) best = std::move(c);
     }
   }
@@ -347,7 +439,7 @@ Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, 
       all_rational = all_rational && f.rational;
     }
     if (all_rational) {
-      std::vector<Rational> values = best.values;
+      std::vector<Rational> values = best.values.to_vector();
       for (const auto& f : forms) values[static_cast<std::size_t>(f.state) * 2 + f.player] = f.exact;
       ExactPolicy candidate = best.policy;
       refine(game, candidate, values);
@@ -361,14 +453,21 @@ Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, 
 std::size_t certificate_memory(const StochasticGame& game) {
   const auto S = static_cast<std::size_t>(game.num_states());
   const auto n = static_cast<std::size_t>(game.num_players());
-  std::size_t actions = 0;
-  for (StateId s = 0; s < game.num_states(); ++s)
+  std::size_t actions = 0, lottery_states = 0;
+  for (StateId s = 0; s < game.num_states(); ++s) {
     for (int p = 0; p < game.num_players(); ++p) actions += static_cast<std::size_t>(game.num_actions(s, p));
-  // A value or probability: an mpq_t (32 bytes) and its limbs on the heap (about 64 bytes
-  // with allocator overhead for the few-hundred-bit values of discounted paths); per state
-  // the evaluation keeps a reward vector, a successor map and an adjacency list (~400 bytes).
-  // Two certificates are alive at a time (the best so far and the candidate).
-  return 2 * (S * n * 96 + actions * 96 + S * n * 8) + S * (400 + n * 96);
+    for (int j = 0; j < game.num_joint_actions(s); ++j)
+      if (game.transitions(s, j).size() > 1) {
+        ++lottery_states;
+        break;
+      }
+  }
+  // Two certificates are alive at a time (the best so far and the candidate), each an exact
+  // profile (4 bytes an entry, 8 per state and player) and values (4 bytes per state and
+  // player; the tables of distinct rationals are small). The evaluation's chain, strongly
+  // connected components and their work lists take ~80 bytes a state while it runs; a state
+  // with a lottery keeps its expected rewards and weights as rationals (~100 bytes each).
+  return 2 * (actions * 4 + S * n * 12) + S * 80 + lottery_states * (n + 8) * 100;
 }
 
 std::string decimal_upper_bound(const Rational& x) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "nashgrid/analysis/exact_values.h"
 #include "nashgrid/analysis/stationary_policy.h"
 #include "nashgrid/core/rational.h"
 #include "nashgrid/game/stochastic_game.h"
@@ -24,11 +25,11 @@ struct Certificate {
     kUnchecked,    // the game is too large for exact evaluation (see evaluate_policy_exact)
   };
   Status status = Status::kViolated;
-  ExactPolicy policy;            // the exact profile checked
-  std::vector<Rational> values;  // its exact values, [s * n + p]
-  Rational max_gain;             // largest one-shot gain over states, players, actions
-  Rational epsilon;              // max(0, max_gain) / (1 - beta): bound on any deviation's gain
-  StateId worst_state = -1;      // where max_gain is attained
+  ExactPolicy policy;        // the exact profile checked
+  ExactValues values;        // its exact values, [s * n + p]
+  Rational max_gain;         // largest one-shot gain over states, players, actions
+  Rational epsilon;          // max(0, max_gain) / (1 - beta): bound on any deviation's gain
+  StateId worst_state = -1;  // where max_gain is attained
   int worst_player = -1;
   int worst_action = -1;       // index into legal_actions(worst_state, worst_player)
   std::vector<char> state_ok;  // per state: no one-shot gain > 0 there
@@ -74,5 +75,7 @@ Certificate certify(const StochasticGame& game, const StationaryPolicy& policy, 
 // legal_actions(s, player)) against the others' strategies, relative to values[s].
 std::vector<Rational> deviation_gains(const StochasticGame& game, const ExactPolicy& policy,
                                       const std::vector<Rational>& values, StateId s, int player);
+std::vector<Rational> deviation_gains(const StochasticGame& game, const ExactPolicy& policy,
+                                      const ExactValues& values, StateId s, int player);
 
 }  // namespace nashgrid

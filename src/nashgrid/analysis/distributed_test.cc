@@ -133,7 +133,7 @@ TEST(DistributedCertificate, SameVerdictsAndWorstDeviationOnEveryRank) {
   for (StateId s = 0; s < g.num_states(); s += 37) {
     if (g.is_terminal(s)) continue;
     auto st = pi.strategy(s, 0);
-    for (auto& x : st) x = Rational(1, static_cast<long>(st.size()));
+    for (auto x : st) x = Rational(1, static_cast<long>(st.size()));
   }
   const Certificate one = certify_exact(g, pi);
   ASSERT_EQ(one.status, Certificate::Status::kViolated);

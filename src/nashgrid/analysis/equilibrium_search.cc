@@ -183,8 +183,7 @@ std::vector<FoundEquilibrium> find_equilibria(const StochasticGame& game,
         certified->policy = rationalize(game, r->policy);
         certified->status = Certificate::Status::kUnchecked;
         certified->unchecked_reason = "Nash value iteration under " + rule.name() + ": " + outcome_text;
-        certified->values.assign(static_cast<std::size_t>(game.num_states()) * game.num_players(),
-                                 Rational(0));
+        certified->values = ExactValues(static_cast<std::size_t>(game.num_states()) * game.num_players());
         certified->state_ok.assign(game.num_states(), 0);
       } else {
         certified.emplace(certify(game, r->policy, 1e-9, base.threads));

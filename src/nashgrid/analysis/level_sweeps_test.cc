@@ -161,7 +161,7 @@ TEST(Certificate, ThreadedExactCheckAgreesWithDeviationGainsStateByState) {
   for (StateId s = 0; s < g.num_states(); s += 97) {
     if (g.is_terminal(s)) continue;
     auto st = pi.strategy(s, 0);
-    for (auto& x : st) x = Rational(1, static_cast<long>(st.size()));
+    for (auto x : st) x = Rational(1, static_cast<long>(st.size()));
   }
   Certificate one = certify_exact(g, pi, 1), three = certify_exact(g, pi, 3);
   EXPECT_EQ(one.max_gain, three.max_gain);

@@ -114,76 +114,134 @@ bool is_one(const Rational& x) {
 
 }  // namespace
 
-std::vector<Rational> evaluate_policy_exact(const StochasticGame& game, const ExactPolicy& policy,
-                                            int max_block) {
+// The played joint action of s when every player's strategy there is pure (each an entry
+// 1, the others 0); -1 otherwise.
+int pure_joint_action(const StochasticGame& game, const ExactPolicy& policy, StateId s) {
+  int joint = 0;
+  for (int p = 0; p < game.num_players(); ++p) {
+    const auto st = policy.strategy(s, p);
+    int played = -1;
+    for (int a = 0; a < static_cast<int>(st.size()); ++a) {
+      if (sgn(st[a]) == 0) continue;
+      if (played >= 0 || !is_one(st[a])) return -1;
+      played = a;
+    }
+    if (played < 0) return -1;
+    joint = joint * static_cast<int>(st.size()) + played;
+  }
+  return joint;
+}
+
+std::uint64_t BackupMemo::key(std::uint32_t kind, int player, ExactValues::Id next_value, int n) {
+  return (static_cast<std::uint64_t>(kind) * static_cast<std::uint64_t>(n) +
+          static_cast<std::uint64_t>(player))
+             << 32 |
+         next_value;
+}
+
+ExactValues evaluate_policy_exact(const StochasticGame& game, const ExactPolicy& policy, int max_block) {
   const int n = game.num_players();
   const StateId S = game.num_states();
   const Rational& beta = game.discount_exact();
-  // The profile's Markov chain in compressed rows: expected reward per state, successor
-  // states (non-terminal, each once, in order of first appearance) with their probabilities.
-  // Weights of 1 (a pure profile and a certain move: nearly every state of a grid game)
-  // skip the rational products.
-  std::vector<Rational> reward(static_cast<std::size_t>(S) * n);
+  // The profile's Markov chain in compressed rows: successor states (non-terminal, each once,
+  // in order of first appearance). Nearly every state of a grid game is "simple": every
+  // player pure and the played joint action one certain outcome (kind k, next state t), so
+  // v(s) = r_k + beta v(t) without any weights or rewards stored. The others keep their
+  // expected rewards and edge weights exactly, in side tables (general_[s] -> their rows).
   Csr chain;
   chain.first.reserve(static_cast<std::size_t>(S) + 1);
   chain.first.push_back(0);
-  std::vector<Rational> weight;
+  chain.next.reserve(static_cast<std::size_t>(S));
+  std::vector<std::uint32_t> simple_kind(S, UINT32_MAX);  // the certain outcome's kind, or none
+  std::vector<StateId> simple_next(S, -1);
+  std::vector<std::int32_t> general(S, -1);  // -> into general_reward (n each), general_weight_first
+  std::vector<Rational> general_reward, general_weight;
+  std::vector<std::size_t> general_weight_first;  // [g] -> into general_weight (one per edge)
+  std::vector<Rational> weight;                   // scratch, per edge of the current row
+  std::vector<Rational> reward(n);
   std::vector<int> local(n);
   Rational pj, w, term;
   for (StateId s = 0; s < S; ++s) {
-    if (!game.is_terminal(s)) {
-      const std::size_t row = chain.next.size();
-      const int J = game.num_joint_actions(s);
-      for (int j = 0; j < J; ++j) {
-        bool zero = false, one = true;
-        for (int p = n, rest = j; p-- > 0;) {
-          const int k = game.num_actions(s, p);
-          local[p] = rest % k;
-          rest /= k;
-          const Rational& x = policy.strategy(s, p)[local[p]];
-          zero = zero || sgn(x) == 0;
-          one = one && is_one(x);
-        }
-        if (zero) continue;
-        if (!one) {
-          pj = 1;
-          for (int p = 0; p < n; ++p) pj *= policy.strategy(s, p)[local[p]];
-        }
-        for (const Transition& t : game.transitions(s, j)) {
-          const OutcomeKind& kind = game.outcome_kind(t.kind);
-          const bool certain = one && is_one(kind.prob_exact);
-          if (!certain) w = one ? kind.prob_exact : Rational(pj * kind.prob_exact);
-          for (int p = 0; p < n; ++p) {
-            Rational& r = reward[static_cast<std::size_t>(s) * n + p];
-            if (certain) {
-              r += kind.reward_exact[p];
-            } else {
-              term = w * kind.reward_exact[p];
-              r += term;
-            }
-          }
-          if (game.is_terminal(t.next)) continue;
-          std::size_t i = row;
-          while (i < chain.next.size() && chain.next[i] != t.next) ++i;
-          if (i == chain.next.size()) {
-            chain.next.push_back(t.next);
-            if (weight.size() < chain.next.size())
-              weight.resize(chain.next.size() + chain.next.size() / 2 + 16);
-            weight[i] = 0;
-          }
-          if (certain)
-            weight[i] += 1;
-          else
-            weight[i] += w;
-        }
+    if (game.is_terminal(s)) {
+      chain.first.push_back(chain.next.size());
+      continue;
+    }
+    const int pure = pure_joint_action(game, policy, s);
+    if (pure >= 0) {
+      const auto ts = game.transitions(s, pure);
+      if (ts.size() == 1 && is_one(game.outcome_kind(ts[0].kind).prob_exact)) {
+        simple_kind[s] = ts[0].kind;
+        simple_next[s] = ts[0].next;
+        if (!game.is_terminal(ts[0].next)) chain.next.push_back(ts[0].next);
+        chain.first.push_back(chain.next.size());
+        continue;
       }
     }
+    // Weights of 1 (a pure profile and a certain move) skip the rational products.
+    const std::size_t row = chain.next.size();
+    for (auto& r : reward) r = 0;
+    const int J = game.num_joint_actions(s);
+    for (int j = 0; j < J; ++j) {
+      bool zero = false, one = true;
+      for (int p = n, rest = j; p-- > 0;) {
+        const int k = game.num_actions(s, p);
+        local[p] = rest % k;
+        rest /= k;
+        const Rational& x = policy.strategy(s, p)[local[p]];
+        zero = zero || sgn(x) == 0;
+        one = one && is_one(x);
+      }
+      if (zero) continue;
+      if (!one) {
+        pj = 1;
+        for (int p = 0; p < n; ++p) pj *= policy.strategy(s, p)[local[p]];
+      }
+      for (const Transition& t : game.transitions(s, j)) {
+        const OutcomeKind& kind = game.outcome_kind(t.kind);
+        const bool certain = one && is_one(kind.prob_exact);
+        if (!certain) w = one ? kind.prob_exact : Rational(pj * kind.prob_exact);
+        for (int p = 0; p < n; ++p) {
+          if (certain) {
+            reward[p] += kind.reward_exact[p];
+          } else {
+            term = w * kind.reward_exact[p];
+            reward[p] += term;
+          }
+        }
+        if (game.is_terminal(t.next)) continue;
+        std::size_t i = row;
+        while (i < chain.next.size() && chain.next[i] != t.next) ++i;
+        if (i == chain.next.size()) {
+          chain.next.push_back(t.next);
+          if (weight.size() < i - row + 1) weight.resize(i - row + 1 + 16);
+          weight[i - row] = 0;
+        }
+        if (certain)
+          weight[i - row] += 1;
+        else
+          weight[i - row] += w;
+      }
+    }
+    general[s] = static_cast<std::int32_t>(general_weight_first.size());
+    general_weight_first.push_back(general_weight.size());
+    for (std::size_t i = row; i < chain.next.size(); ++i) general_weight.push_back(weight[i - row]);
+    for (int p = 0; p < n; ++p) general_reward.push_back(reward[p]);
     chain.first.push_back(chain.next.size());
   }
+  static const Rational kOne(1);
+  auto edge_weight = [&](StateId s, std::size_t e) -> const Rational& {
+    return general[s] < 0 ? kOne : general_weight[general_weight_first[general[s]] + (e - chain.first[s])];
+  };
+  auto state_reward = [&](StateId s, int p) -> const Rational& {
+    return general[s] < 0 ? game.outcome_kind(simple_kind[s]).reward_exact[p]
+                          : general_reward[static_cast<std::size_t>(general[s]) * n + p];
+  };
   std::vector<StateId> order;
   std::vector<std::size_t> comp_first;
   components(chain, S, order, comp_first);
-  std::vector<Rational> v(static_cast<std::size_t>(S) * n);
+  ExactValues v(static_cast<std::size_t>(S) * n);
+  BackupMemo memo;
+  Rational out;
   std::vector<int> pos(S, -1);
   for (std::size_t c = 0; c + 1 < comp_first.size(); ++c) {
     const StateId* comp = order.data() + comp_first[c];
@@ -193,20 +251,29 @@ std::vector<Rational> evaluate_policy_exact(const StochasticGame& game, const Ex
         std::find(chain.of(comp[0]).begin(), chain.of(comp[0]).end(), comp[0]) == chain.of(comp[0]).end()) {
       // A state off every cycle: v(s) = r(s) + beta sum_t w(t) v(t) over solved successors.
       const StateId s = comp[0];
+      if (general[s] < 0) {  // r_k + beta v(t), once per distinct (kind, player, v(t))
+        const StateId t = simple_next[s];
+        for (int p = 0; p < n; ++p) {
+          const ExactValues::Id next = game.is_terminal(t) ? 0 : v.id(static_cast<std::size_t>(t) * n + p);
+          v.set(static_cast<std::size_t>(s) * n + p, memo.backup(game, v, simple_kind[s], p, next));
+        }
+        continue;
+      }
       for (int p = 0; p < n; ++p) {
-        Rational& out = v[static_cast<std::size_t>(s) * n + p];
         out = 0;
         for (std::size_t e = chain.first[s]; e < chain.first[s + 1]; ++e) {
           const Rational& vt = v[static_cast<std::size_t>(chain.next[e]) * n + p];
-          if (is_one(weight[e])) {
+          const Rational& we = edge_weight(s, e);
+          if (is_one(we)) {
             out += vt;
           } else {
-            term = weight[e] * vt;
+            term = we * vt;
             out += term;
           }
         }
         out *= beta;
-        out += reward[static_cast<std::size_t>(s) * n + p];
+        out += state_reward(s, p);
+        v.set(static_cast<std::size_t>(s) * n + p, out);
       }
       continue;
     }
@@ -218,16 +285,15 @@ std::vector<Rational> evaluate_policy_exact(const StochasticGame& game, const Ex
     for (int i = 0; i < m; ++i) {
       StateId s = comp[i];
       A[static_cast<std::size_t>(i) * m + i] += 1;
-      for (int p = 0; p < n; ++p)
-        B[static_cast<std::size_t>(i) * n + p] = reward[static_cast<std::size_t>(s) * n + p];
+      for (int p = 0; p < n; ++p) B[static_cast<std::size_t>(i) * n + p] = state_reward(s, p);
       for (std::size_t e = chain.first[s]; e < chain.first[s + 1]; ++e) {
         const StateId t = chain.next[e];
         if (pos[t] >= 0) {
-          A[static_cast<std::size_t>(i) * m + pos[t]] -= beta * weight[e];
+          A[static_cast<std::size_t>(i) * m + pos[t]] -= beta * edge_weight(s, e);
         } else {  // already solved: a later block in topological order
           for (int p = 0; p < n; ++p)
             B[static_cast<std::size_t>(i) * n + p] +=
-                beta * weight[e] * v[static_cast<std::size_t>(t) * n + p];
+                beta * edge_weight(s, e) * v[static_cast<std::size_t>(t) * n + p];
         }
       }
     }
@@ -235,14 +301,27 @@ std::vector<Rational> evaluate_policy_exact(const StochasticGame& game, const Ex
     if (!x) throw ModelError("exact evaluation: singular system (discount must be below 1)");
     for (int i = 0; i < m; ++i)
       for (int p = 0; p < n; ++p)
-        v[static_cast<std::size_t>(comp[i]) * n + p] = (*x)[static_cast<std::size_t>(i) * n + p];
+        v.set(static_cast<std::size_t>(comp[i]) * n + p, (*x)[static_cast<std::size_t>(i) * n + p]);
     for (int i = 0; i < m; ++i) pos[comp[i]] = -1;
   }
   return v;
 }
 
-std::vector<Rational> state_q_exact(const StochasticGame& game, StateId s,
-                                    const std::vector<Rational>& values) {
+ExactValues::Id BackupMemo::backup(const StochasticGame& game, ExactValues& values, std::uint32_t kind,
+                                   int player, ExactValues::Id next_value) {
+  const std::uint64_t k = key(kind, player, next_value, game.num_players());
+  if (auto it = ids_.find(k); it != ids_.end()) return it->second;
+  x_ = game.discount_exact() * values.value(next_value);
+  x_ += game.outcome_kind(kind).reward_exact[player];
+  const ExactValues::Id id = values.intern(x_);
+  ids_.emplace(k, id);
+  return id;
+}
+
+namespace {
+
+template <class Values>
+std::vector<Rational> state_q_exact_of(const StochasticGame& game, StateId s, const Values& values) {
   const int n = game.num_players();
   const int J = game.num_joint_actions(s);
   const Rational& beta = game.discount_exact();
@@ -255,6 +334,17 @@ std::vector<Rational> state_q_exact(const StochasticGame& game, StateId s,
             k.prob_exact * (k.reward_exact[p] + beta * values[static_cast<std::size_t>(t.next) * n + p]);
     }
   return q;
+}
+
+}  // namespace
+
+std::vector<Rational> state_q_exact(const StochasticGame& game, StateId s,
+                                    const std::vector<Rational>& values) {
+  return state_q_exact_of(game, s, values);
+}
+
+std::vector<Rational> state_q_exact(const StochasticGame& game, StateId s, const ExactValues& values) {
+  return state_q_exact_of(game, s, values);
 }
 
 std::vector<double> state_q(const StochasticGame& game, StateId s, const std::vector<double>& values) {

@@ -27,7 +27,7 @@ ExactPolicy random_profile(const StochasticGame& g, Rng& rng) {
       Rational left = 1;
       for (std::size_t a = 0; a + 1 < st.size(); ++a) {
         st[a] = left * Rational(static_cast<long>(rng.uniform_int(5)), 4) / 2;  // in [0, left]
-        left -= st[a];
+        left -= st.get(a);
       }
       st[st.size() - 1] = left;
     }
@@ -56,7 +56,6 @@ TEST(RandomGames, ExactEvaluationSolvesTheBellmanEquationExactly) {
     for (StateId s = 0; s < g.num_states(); ++s)
       for (int p = 0; p < 2; ++p) {
         auto st = pi.strategy(s, p);
-        for (auto& x : st) x.canonicalize();                  // random_profile's quarters may come as 2/4
         if (st.empty() || rng.uniform_int(3) == 0) continue;  // a third stays mixed
         const auto pick = rng.uniform_int(st.size());
         for (std::size_t a = 0; a < st.size(); ++a) st[a] = a == pick ? 1 : 0;

@@ -51,7 +51,49 @@ T PolicyTable<T>::others_probability(const StochasticGame& game, StateId s, int 
 }
 
 template class PolicyTable<double>;
-template class PolicyTable<Rational>;
+
+ExactPolicy::ExactPolicy(const StochasticGame& game, Zero) : n_(game.num_players()) {
+  const StateId S = game.num_states();
+  first_.reserve(static_cast<std::size_t>(S) * n_ + 1);
+  first_.push_back(0);
+  for (StateId s = 0; s < S; ++s)
+    for (int p = 0; p < n_; ++p) first_.push_back(first_.back() + game.num_actions(s, p));
+  index_.assign(first_.back(), 0);  // id 0: the table's 0
+}
+
+ExactPolicy::ExactPolicy(const StochasticGame& game) : ExactPolicy(game, Zero{}) {
+  std::vector<Id> uniform;  // [k]: the id of 1 / k
+  for (std::size_t k = 0; k + 1 < first_.size(); ++k) {
+    const std::size_t m = first_[k + 1] - first_[k];
+    while (uniform.size() <= m)
+      uniform.push_back(uniform.empty() ? 0 : table_.intern(Rational(1, static_cast<long>(uniform.size()))));
+    for (std::size_t i = first_[k]; i < first_[k + 1]; ++i) index_[i] = uniform[m];
+  }
+}
+
+Rational ExactPolicy::joint_probability(const StochasticGame& game, StateId s, int joint) const {
+  int unused = 0;
+  return others_probability(game, s, joint, -1, unused);  // player -1: nobody is left out
+}
+
+Rational ExactPolicy::others_probability(const StochasticGame& game, StateId s, int joint, int player,
+                                         int& own) const {
+  Rational prob = 1;
+  for (int p = n_; p-- > 0;) {
+    const int k = game.num_actions(s, p);
+    const int a = joint % k;
+    joint /= k;
+    if (p == player)
+      own = a;
+    else
+      prob *= strategy(s, p)[a];
+  }
+  return prob;
+}
+
+std::size_t ExactPolicy::memory_bytes() const {
+  return first_.capacity() * sizeof(std::size_t) + index_.capacity() * sizeof(Id) + table_.memory_bytes();
+}
 
 Rational simplest_rational_between(const Rational& lo_in, const Rational& hi_in) {
   // Classic recursion on continued fractions: if an integer lies in [lo, hi] take the one
@@ -97,14 +139,23 @@ Rational simplest_rational_within(double x, double tol) {
 
 ExactPolicy rationalize(const StochasticGame& game, const StationaryPolicy& policy, double tolerance) {
   ExactPolicy out(game, ExactPolicy::Zero{});
+  std::vector<Rational> ex;
   for (StateId s = 0; s < game.num_states(); ++s)
     for (int p = 0; p < game.num_players(); ++p) {
       auto in = policy.strategy(s, p);
-      auto ex = out.strategy(s, p);
       if (in.empty()) continue;
+      ex.resize(in.size());
       std::size_t big = 0;
+      bool pure = true;  // one entry 1, the others below the tolerance (0): the common case
       for (std::size_t a = 0; a < in.size(); ++a) {
         if (in[a] > in[big]) big = a;
+        pure = pure && (in[a] < tolerance || (in[a] == 1 && a == big));
+      }
+      if (pure && in[big] == 1) {  // entries are 0 already
+        out.set(s, p, static_cast<int>(big), Rational(1));
+        continue;
+      }
+      for (std::size_t a = 0; a < in.size(); ++a) {
         if (in[a] < tolerance)
           ex[a] = 0;
         else if (in[a] == 1)
@@ -122,6 +173,7 @@ ExactPolicy rationalize(const StochasticGame& game, const StationaryPolicy& poli
           if (a != big) rest -= ex[a];
         ex[big] = rest;
       }
+      for (std::size_t a = 0; a < in.size(); ++a) out.set(s, p, static_cast<int>(a), ex[a]);
     }
   return out;
 }

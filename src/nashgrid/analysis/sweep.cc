@@ -189,6 +189,7 @@ Evaluated evaluate(const std::function<StochasticGame(const Rational&)>& make_ga
   const int n = game.num_players();
   for (int p = 0; p < n; ++p)
     e.point.start_values.push_back(r.values[static_cast<std::size_t>(game.start_state()) * n + p]);
+  const std::vector<Rational> exact_values = c.values.to_vector();
   for (StateId s : e.states) {
     std::vector<std::vector<double>> st;
     std::vector<std::vector<Rational>> ex;
@@ -203,10 +204,10 @@ Evaluated evaluate(const std::function<StochasticGame(const Rational&)>& make_ga
     std::vector<double> v;
     for (int p = 0; p < n; ++p) v.push_back(r.values[static_cast<std::size_t>(s) * n + p]);
     e.point.state_values.push_back(v);
-    e.sets.push_back(stage_set(game, c.values, s));
+    e.sets.push_back(stage_set(game, exact_values, s));
     e.point.stage_equilibria.push_back(e.sets.back().described);
     e.point.stage_supports.push_back(e.sets.back().supports);
-    e.repeated.push_back(repeated_set(game, c.policy, c.values, s));
+    e.repeated.push_back(repeated_set(game, c.policy, exact_values, s));
     e.point.repeated_equilibria.push_back(e.repeated.back().described);
     e.point.repeated_supports.push_back(e.repeated.back().supports);
   }

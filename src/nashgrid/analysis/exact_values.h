@@ -19,7 +19,7 @@ class ExactValues {
  public:
   using Id = std::uint32_t;
 
-  ExactValues();                          // no entries; the table holds 0 (id 0)
+  ExactValues();                           // no entries; the table holds 0 (id 0)
   explicit ExactValues(std::size_t size);  // `size` entries, every one 0
   explicit ExactValues(const std::vector<Rational>& values);
 

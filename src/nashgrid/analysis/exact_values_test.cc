@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-
 #include "nashgrid/analysis/certificate.h"
 #include "nashgrid/analysis/exact_linear.h"
 #include "nashgrid/analysis/nash_value_iteration.h"
@@ -74,9 +73,9 @@ StochasticGame random_chain_game(Rng& rng) {
   auto reward = [&] { return Rational(rewards[rng.uniform_int(6)]); };
   auto next = [&](int s) {
     const auto r = rng.uniform_int(8);
-    if (r == 0) return static_cast<StateId>(s);                        // self-loop
-    if (r <= 3) return static_cast<StateId>(k);                        // the terminal state
-    if (r == 4) return static_cast<StateId>(rng.uniform_int(k + 1));   // anywhere: cycles
+    if (r == 0) return static_cast<StateId>(s);                       // self-loop
+    if (r <= 3) return static_cast<StateId>(k);                       // the terminal state
+    if (r == 4) return static_cast<StateId>(rng.uniform_int(k + 1));  // anywhere: cycles
     return static_cast<StateId>(std::min(k, s + 1 + static_cast<int>(rng.uniform_int(3))));  // onwards
   };
   for (int s = 0; s < k; ++s)
@@ -127,7 +126,8 @@ std::vector<Rational> dense_values(const StochasticGame& g, const ExactPolicy& p
       const Rational pj = pi.joint_probability(g, s, j);
       for (const Transition& t : g.transitions(s, j)) {
         const OutcomeKind& k = g.outcome_kind(t.kind);
-        for (int p = 0; p < n; ++p) B[static_cast<std::size_t>(at[s]) * n + p] += pj * k.prob_exact * k.reward_exact[p];
+        for (int p = 0; p < n; ++p)
+          B[static_cast<std::size_t>(at[s]) * n + p] += pj * k.prob_exact * k.reward_exact[p];
         if (at[t.next] >= 0)
           A[static_cast<std::size_t>(at[s]) * m + at[t.next]] -= g.discount_exact() * pj * k.prob_exact;
       }
@@ -138,7 +138,8 @@ std::vector<Rational> dense_values(const StochasticGame& g, const ExactPolicy& p
   std::vector<Rational> v(static_cast<std::size_t>(g.num_states()) * n);
   for (StateId s = 0; s < g.num_states(); ++s)
     if (at[s] >= 0)
-      for (int p = 0; p < n; ++p) v[static_cast<std::size_t>(s) * n + p] = (*x)[static_cast<std::size_t>(at[s]) * n + p];
+      for (int p = 0; p < n; ++p)
+        v[static_cast<std::size_t>(s) * n + p] = (*x)[static_cast<std::size_t>(at[s]) * n + p];
   return v;
 }
 
@@ -151,7 +152,8 @@ TEST(ExactValues, EvaluationMatchesTheDenseExactSolveOnRandomGames) {
     const ExactValues v = evaluate_policy_exact(g, pi);
     const std::vector<Rational> ref = dense_values(g, pi);
     ASSERT_EQ(v.size(), ref.size());
-    for (std::size_t i = 0; i < ref.size(); ++i) ASSERT_EQ(v[i], ref[i]) << "trial " << trial << " entry " << i;
+    for (std::size_t i = 0; i < ref.size(); ++i)
+      ASSERT_EQ(v[i], ref[i]) << "trial " << trial << " entry " << i;
     shared += v.num_distinct() < v.size() ? 1 : 0;
   }
   EXPECT_GT(shared, 100);  // the store did share values

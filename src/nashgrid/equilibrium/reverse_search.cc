@@ -440,9 +440,11 @@ class EquilibriumSearch {
   std::size_t bytes_ = 0;
 };
 
-// Integer payoffs with the same equilibria: int64 when small, GMP otherwise.
-std::vector<Equilibrium<Rational>> search_exact(const Bimatrix<Rational>& game,
-                                                const EnumerationControl& control) {
+// Runs search(a, b, za) on integer payoffs with the same equilibria and vertices as the game's:
+// int64 when they fit (restarted in GMP if a pivot overflows), GMP otherwise; za is player
+// 1's in GMP, for the exact equilibria.
+template <class Search>
+auto on_integer_payoffs(const Bimatrix<Rational>& game, Search&& search) {
   std::vector<mpz_class> za, zb;
   detail::integer_form(game.a, za);
   detail::integer_form(game.b, zb);
@@ -450,13 +452,21 @@ std::vector<Equilibrium<Rational>> search_exact(const Bimatrix<Rational>& game,
   if (detail::to_int64(za, a64) && detail::to_int64(zb, b64)) {
     try {
       stats = {};
-      return EquilibriumSearch<std::int64_t>(game, a64, b64, za, control).run();
+      return search(a64, b64, za);
     } catch (const IntegerOverflow&) {
       // restart in GMP integers
     }
   }
   stats = {};
-  return EquilibriumSearch<mpz_class>(game, za, zb, za, control).run();
+  return search(za, zb, za);
+}
+
+std::vector<Equilibrium<Rational>> search_exact(const Bimatrix<Rational>& game,
+                                                const EnumerationControl& control) {
+  return on_integer_payoffs(game, [&](const auto& a, const auto& b, const std::vector<mpz_class>& za) {
+    using Num = typename std::decay_t<decltype(a)>::value_type;
+    return EquilibriumSearch<Num>(game, a, b, za, control).run();
+  });
 }
 
 // A vertex of P or Q with more tight inequalities than its dimension: a basic variable at
@@ -512,20 +522,9 @@ std::vector<Equilibrium<Rational>> extreme_equilibria_reverse_search(const Bimat
 bool is_degenerate(const Bimatrix<Rational>& game, const EnumerationControl& control) {
   if (game.rows <= 0 || game.cols <= 0) throw Error("is_degenerate: the game has no actions");
   if (game.rows + game.cols > 64) throw Error("is_degenerate: more than 64 actions in all");
-  std::vector<mpz_class> za, zb;
-  detail::integer_form(game.a, za);
-  detail::integer_form(game.b, zb);
-  std::vector<std::int64_t> a64, b64;
-  if (detail::to_int64(za, a64) && detail::to_int64(zb, b64)) {
-    try {
-      stats = {};
-      return has_degenerate_vertex(a64.data(), b64.data(), game.rows, game.cols, control);
-    } catch (const IntegerOverflow&) {
-      // restart in GMP integers
-    }
-  }
-  stats = {};
-  return has_degenerate_vertex(za.data(), zb.data(), game.rows, game.cols, control);
+  return on_integer_payoffs(game, [&](const auto& a, const auto& b, const std::vector<mpz_class>&) {
+    return has_degenerate_vertex(a.data(), b.data(), game.rows, game.cols, control);
+  });
 }
 
 ReverseSearchStats last_reverse_search_stats() { return stats; }

@@ -126,6 +126,10 @@ void StageSolver::solve_nplayer(std::span<const int> num_actions, std::span<cons
     }
   } else {
     NplayerOptions opt;
+    // Not the small supports first (nplayer_small_support.h): the first support that works
+    // jumps between equilibria as the payoffs move, and Nash value iteration under first:0 on
+    // three robots in an open 3x3 room then cycles (period 2, 10 states); the simplicial path
+    // from the centroid follows one equilibrium as the stage game changes a little.
     opt.mixed_only = true;
     const NplayerResult r = w.nplayer.solve(g, opt);
     if (!r.found) {

@@ -173,7 +173,12 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "write to this file (atomically) instead of stdout");
   cmd->callback([o, selection] {
     SelectionRule rule = parse_option("--selection", [&] { return SelectionRule::parse(o->selection); });
-    StochasticGame g = compile_from_args(o->scenario);
+    const std::size_t limit = o->max_memory.empty() ? physical_memory() : parse_bytes(o->max_memory);
+    // compile's own limit on its tables (2 GiB) gives way to the memory the analysis may use:
+    // the whole run's estimate (game, value iteration, certificate) is checked against it below.
+    CompileLimits compile_limits;
+    compile_limits.max_bytes = std::max(compile_limits.max_bytes, limit);
+    StochasticGame g = compile(load_from_args(o->scenario), compile_limits);
     SweepProgress progress(!o->quiet && isatty(STDERR_FILENO) == 1, g.num_states());
     NashValueIterationOptions vo;
     vo.selection = rule;
@@ -186,7 +191,6 @@ const bool registered = register_command(40, "analyze", [](CLI::App& app) {
     {
       // Value iteration, then the exact certificate (values and the policy in rationals, the
       // evaluation's chain): estimated before anything is allocated.
-      const std::size_t limit = o->max_memory.empty() ? physical_memory() : parse_bytes(o->max_memory);
       const std::size_t need = g.memory_bytes() + nash_value_iteration_memory(g, vo) + certificate_memory(g);
       if (need > limit)
         throw InputError(

@@ -504,8 +504,10 @@ void TrainingRun::restore(const std::string& text, const std::string& source, st
     r.error("counters", "bad state in checkpoint");
   state_ = static_cast<StateId>(s);
   discount_power_ = r.f64();
-  r.f64s(returns_);
-  r.f64s(discounted_);
+  if (!(discount_power_ >= 0 && discount_power_ <= 1))
+    r.error("counters", "bad discount power in checkpoint");
+  r.finite_f64s(returns_, "returns");
+  r.finite_f64s(discounted_, "discounted_returns");
   r.tag("rng");
   std::array<std::uint64_t, 4> st;
   for (auto& x : st) x = r.u64();

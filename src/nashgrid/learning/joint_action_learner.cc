@@ -151,7 +151,7 @@ void JointActionLearner::save(StateWriter& w) const {
 
 void JointActionLearner::load(StateReader& r) {
   r.tag("joint_q");
-  r.f64s(q_);
+  r.finite_f64s(q_, "joint_q");
   r.tag("joint_visits");
   r.u64s(visits_);
   // The stage solutions are a pure function of Q(s): recomputed on demand they are the same.

@@ -81,6 +81,38 @@ TEST(StateIo, DoublesRoundTripBitForBit) {
   EXPECT_THROW(bad.tag("x"), InputError);
 }
 
+// A learned table is never NaN or infinite, nor a policy outside [0, 1]: such a checkpoint is
+// damaged and refused at load, before a stage solver meets it (found by fuzz_checkpoint: a NaN
+// in Nash-Q's table ended in "StageSolver: payoff is not finite" after the resume).
+TEST(StateIo, TablesOfLearnedNumbersRefuseWhatNoRunWrites) {
+  for (double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    StateWriter w;
+    w.tag("q");
+    w.f64s(std::vector<double>{1.5, bad, 0});
+    StateReader r(w.bytes(), "f.ckpt");
+    r.tag("q");
+    std::vector<double> v(3);
+    EXPECT_THROW(r.finite_f64s(v, "q"), InputError);
+  }
+  for (double p : {-0.5, 1.5}) {
+    StateWriter w;
+    w.tag("pi");
+    w.f64s(std::vector<double>{p, 0.5});
+    StateReader r(w.bytes(), "f.ckpt");
+    r.tag("pi");
+    std::vector<double> v(2);
+    EXPECT_THROW(r.finite_f64s(v, "pi", true), InputError);
+  }
+  StateWriter w;
+  w.tag("pi");
+  w.f64s(std::vector<double>{0.25, 0.75, 0, 1});
+  StateReader r(w.bytes(), "f.ckpt");
+  r.tag("pi");
+  std::vector<double> v(4);
+  r.finite_f64s(v, "pi", true);
+  EXPECT_EQ(v[1], 0.75);
+}
+
 // The binary format's integers (varints, zigzag for signed ones) at their edges, items spread
 // over several blocks, and the checksum: every change of one byte of a block is refused.
 TEST(StateIo, IntegersAtTheirEdgesAndEveryDamagedByteIsRefused) {

@@ -87,7 +87,7 @@ void OwnActionLearner::save(StateWriter& w) const {
 
 void OwnActionLearner::load(StateReader& r) {
   r.tag("own_q");
-  r.f64s(q_);
+  r.finite_f64s(q_, "own_q");
   r.tag("own_visits");
   r.u64s(visits_);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 
 #include "nashgrid/core/error.h"
@@ -232,6 +233,16 @@ void StateReader::u64s(std::span<std::uint64_t> v) {
   if (n != v.size()) fail("table of " + std::to_string(n) + " counts, expected " + std::to_string(v.size()));
   get_words(bytes_.data() + pos_, v);
   pos_ += 8 * n;
+}
+
+void StateReader::finite_f64s(std::span<double> v, const std::string& field, bool probabilities) {
+  f64s(v);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i]))
+      error(field, "entry " + std::to_string(i) + " is not a finite number (the checkpoint is damaged)");
+    if (probabilities && !(v[i] >= -1e-9 && v[i] <= 1 + 1e-9))  // rounding of a learned policy aside
+      error(field, "entry " + std::to_string(i) + " is not a probability (the checkpoint is damaged)");
+  }
 }
 
 std::vector<double> StateReader::f64s() {

@@ -72,6 +72,10 @@ class StateReader {
   void f64s(std::span<double> v);
   void u64s(std::span<std::uint64_t> v);
   std::vector<double> f64s();
+  // The same, refusing a table with a number that is not finite (NaN, infinity) or, with
+  // `probabilities`, outside [0, 1] (by more than 1e-9): learned tables never hold one, so the file is
+  // damaged.
+  void finite_f64s(std::span<double> v, const std::string& field, bool probabilities = false);
   std::string str();
   // No item left (the last block read to its end, no block after it).
   bool at_end() const;

@@ -74,9 +74,9 @@ void WolfPhcLearner::save(StateWriter& w) const {
 void WolfPhcLearner::load(StateReader& r) {
   OwnActionLearner::load(r);
   r.tag("wolf_pi");
-  r.f64s(pi_);
+  r.finite_f64s(pi_, "wolf_pi", true);
   r.tag("wolf_avg_pi");
-  r.f64s(avg_pi_);
+  r.finite_f64s(avg_pi_, "wolf_avg_pi", true);
   r.tag("wolf_counts");
   r.u64s(counts_);
 }

@@ -37,17 +37,7 @@ T PolicyTable<T>::joint_probability(const StochasticGame& game, StateId s, int j
 template <class T>
 T PolicyTable<T>::others_probability(const StochasticGame& game, StateId s, int joint, int player,
                                      int& own) const {
-  T prob = 1;
-  for (int p = n_; p-- > 0;) {
-    const int k = game.num_actions(s, p);
-    const int a = joint % k;
-    joint /= k;
-    if (p == player)
-      own = a;
-    else
-      prob *= strategy(s, p)[a];
-  }
-  return prob;
+  return detail::others_probability<T>(*this, game, s, joint, player, own);
 }
 
 template class PolicyTable<double>;
@@ -78,17 +68,7 @@ Rational ExactPolicy::joint_probability(const StochasticGame& game, StateId s, i
 
 Rational ExactPolicy::others_probability(const StochasticGame& game, StateId s, int joint, int player,
                                          int& own) const {
-  Rational prob = 1;
-  for (int p = n_; p-- > 0;) {
-    const int k = game.num_actions(s, p);
-    const int a = joint % k;
-    joint /= k;
-    if (p == player)
-      own = a;
-    else
-      prob *= strategy(s, p)[a];
-  }
-  return prob;
+  return detail::others_probability<Rational>(*this, game, s, joint, player, own);
 }
 
 std::size_t ExactPolicy::memory_bytes() const {

@@ -15,6 +15,27 @@
 
 namespace nashgrid {
 
+namespace detail {
+// The product over the players but `player` of each one's probability of its part of `joint`
+// (row-major over the legal actions in s); `player`'s own part is written to `own`. Shared by
+// the double and the exact profile, whose strategies read alike.
+template <class Number, class Policy>
+Number others_probability(const Policy& policy, const StochasticGame& game, StateId s, int joint, int player,
+                          int& own) {
+  Number prob = 1;
+  for (int p = policy.num_players(); p-- > 0;) {
+    const int k = game.num_actions(s, p);
+    const int a = joint % k;
+    joint /= k;
+    if (p == player)
+      own = a;
+    else
+      prob *= policy.strategy(s, p)[a];
+  }
+  return prob;
+}
+}  // namespace detail
+
 // The layout shared by the double and the exact profile.
 template <class T>
 class PolicyTable {
